@@ -1,0 +1,34 @@
+# Two commands do all the set-up on a fresh machine with Python >= 3.11 and pip:
+#   make all    build the environment and run the full pipeline (snakemake)
+#   make test   build the environment and run the test suite
+PYTHON ?= python3
+VENV   ?= .venv
+BIN    := $(VENV)/bin
+CORES  ?= 2
+STAMP  := $(VENV)/.installed
+
+.PHONY: all test test-all lint env clean-results
+
+all: $(STAMP)
+	OPENBLAS_NUM_THREADS=1 $(BIN)/snakemake --cores $(CORES)
+
+test: $(STAMP)
+	OPENBLAS_NUM_THREADS=1 $(BIN)/python -m pytest -q
+
+test-all: $(STAMP)
+	OPENBLAS_NUM_THREADS=1 $(BIN)/python -m pytest -q -m "slow or not slow"
+
+lint: $(STAMP)
+	$(BIN)/snakemake --lint
+
+env: $(STAMP)
+
+$(STAMP): pyproject.toml requirements.lock
+	test -x $(BIN)/python || $(PYTHON) -m venv $(VENV)
+	$(BIN)/python -m pip install --quiet --upgrade pip
+	$(BIN)/python -m pip install --quiet -c requirements.lock -e ".[workflow,test]"
+	touch $(STAMP)
+
+clean-results:
+	rm -rf results/kernel results/hfunc results/bounds results/normal results/tangential \
+	       results/figures results/report results/logs

@@ -1,0 +1,78 @@
+"""Input validation shared by the public API.
+
+Every public function converts its inputs with these helpers, so that bad input
+raises :class:`ValueError` naming the parameter, the offending value and the
+allowed range, before any numerical work is done.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+
+def _first_bad(x: np.ndarray, bad: np.ndarray):
+    return x[bad].flat[0]
+
+
+def as_float_array(name: str, value) -> np.ndarray:
+    """Return ``value`` as a float64 array; reject non-numeric, empty, NaN or inf."""
+    try:
+        x = np.asarray(value, dtype=float)
+    except (TypeError, ValueError) as exc:
+        raise ValueError(f"{name}={value!r} is not a real number (allowed: finite reals)") from exc
+    if x.size == 0:
+        raise ValueError(f"{name} is an empty array (allowed: a scalar or a non-empty array)")
+    bad = ~np.isfinite(x)
+    if bad.any():
+        raise ValueError(f"{name}={_first_bad(x, bad)!r} is not finite (allowed: finite reals)")
+    return x
+
+
+def in_range(name: str, value, lo: float, hi: float, *, lo_open=False, hi_open=True) -> np.ndarray:
+    """Check ``lo <= value < hi`` (open/closed ends as given) elementwise."""
+    x = as_float_array(name, value)
+    below = x <= lo if lo_open else x < lo
+    above = x >= hi if hi_open else x > hi
+    bad = below | above
+    if bad.any():
+        lb = "(" if lo_open else "["
+        rb = ")" if hi_open else "]"
+        raise ValueError(
+            f"{name}={_first_bad(x, bad)!r} is out of range (allowed: {name} in {lb}{lo}, {hi}{rb})"
+        )
+    return x
+
+
+def positive(name: str, value) -> np.ndarray:
+    """Check ``value > 0`` elementwise (moduli, lengths)."""
+    x = as_float_array(name, value)
+    bad = x <= 0
+    if bad.any():
+        raise ValueError(f"{name}={_first_bad(x, bad)!r} must be positive (allowed: {name} > 0)")
+    return x
+
+
+def shape_parameter(d) -> np.ndarray:
+    """The binder shape parameter d of eq. (1): 0 <= d < 1."""
+    return in_range("d", d, 0.0, 1.0)
+
+
+def poisson_ratio(name: str, nu) -> np.ndarray:
+    """A Poisson ratio: -1 < nu < 0.5."""
+    return in_range(name, nu, -1.0, 0.5, lo_open=True)
+
+
+def broadcast(**arrays: np.ndarray) -> list[np.ndarray]:
+    """Broadcast the named arrays together, naming them if their shapes clash."""
+    try:
+        return list(np.broadcast_arrays(*arrays.values()))
+    except ValueError as exc:
+        shapes = ", ".join(f"{k}{np.shape(v)}" for k, v in arrays.items())
+        raise ValueError(f"input shapes do not broadcast: {shapes}") from exc
+
+
+def choice(name: str, value, allowed) -> str:
+    """Check that ``value`` is one of ``allowed``."""
+    if value not in allowed:
+        raise ValueError(f"{name}={value!r} is not allowed (allowed: {', '.join(map(repr, allowed))})")
+    return value

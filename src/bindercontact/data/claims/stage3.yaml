@@ -1,0 +1,98 @@
+- id: Fig2-b1-extreme
+  stage: 3
+  where: "Fig. 2 and text after eq. (41)"
+  statement: "the extreme value is about 1.2 for b1"
+  paper_value: 1.2
+  method: "b1 = 2H/(pi^2 X) on d in [0, 0.999], H from the integral and from the paper's fit"
+  tolerance: "|max b1 - 1.2| <= 0.05"
+- id: Fig2-b2-extreme
+  stage: 3
+  where: "Fig. 2 and text after eq. (41)"
+  statement: "the extreme value is about 0.8 for b2"
+  paper_value: 0.8
+  method: "b2 = (pi/4)(1 + d/2) X on d in [0, 0.999]"
+  tolerance: "min and max of b2 within 0.05 of 0.8"
+- id: eq40-b2-below-one
+  stage: 3
+  where: "eq. (40)"
+  statement: "b2 < 1"
+  paper_value: "b2 < 1"
+  method: "max of b2 on the d-grid"
+  tolerance: "strict"
+- id: conclusions-b1-above-one
+  stage: 3
+  where: "Conclusions"
+  statement: "b1 is a constant greater than one"
+  paper_value: "b1 > 1"
+  method: "min of b1 on the d-grid"
+  tolerance: "strict"
+- id: bound-gap-18-20
+  stage: 3
+  where: "text after eq. (41)"
+  statement: "the maximum relative difference between the upper and lower bounds of compliance is from 18 to 20 %"
+  paper_value: "18 % to 20 %"
+  method: "max over C1/(C1+C2) of (U - L)/(C1 + C2), range over d; three other definitions reported"
+  tolerance: "range within [17.5 %, 20.5 %]"
+- id: B-f-decreasing
+  stage: 3
+  where: "Appendix B and text before eq. (30)"
+  statement: "f(rho) is monotonically decreasing on 0 <= rho <= a"
+  paper_value: "df/drho < 0"
+  method: "f by the corrected (B1) on a (d, rho) grid; forward differences"
+  tolerance: "all differences negative"
+- id: B5-B6-bounds
+  stage: 3
+  where: "Appendix B, eqs. (B5)-(B6)"
+  statement: "4a/(h0(1+d)) <= f(rho) <= 2 a pi arctan(sqrt d)/(h0 sqrt d)"
+  paper_value: "holds"
+  method: "f on the (d, rho) grid against both bounds; the bounds' sharpness at rho = 0 and rho = a"
+  tolerance: "1e-13 (a/h0)"
+- id: B1-prefactor
+  stage: 3
+  where: "Appendix B, eq. (B1)"
+  statement: "f(rho/a) = (2a/(b h0)) ∫_0^pi arctan(X1/X2) dphi/X2"
+  paper_value: "b undefined"
+  method: "derive the prefactor; compare (B1) with the definition (27) by adaptive quadrature"
+  tolerance: "1e-11 relative"
+- id: B3-B4-derivative
+  stage: 3
+  where: "Appendix B, eqs. (B3)-(B4)"
+  statement: "df/drho as printed, with X1' = -rho sin^2(phi) < 0"
+  paper_value: "derivative negative"
+  method: "differentiate (B1) by hand; sign checked by finite differences of f"
+  tolerance: "exact derivation"
+- id: eq22-dimensions
+  stage: 3
+  where: "eq. (22)"
+  statement: "p2(r) = Pz/(2 pi a^3) (a^2 - r^2)^(-1/2)"
+  paper_value: "resultant Pz"
+  method: "integrate the printed p2 over the disk"
+  tolerance: "resultant equals Pz"
+- id: eq38-identity
+  stage: 3
+  where: "eq. (38), right-hand side"
+  statement: "(1/a) ∫ p r dr ∫ p2 h dr = 0.25 (1 + 0.5 d) h0 Pz Pz/(2 pi a^2)"
+  paper_value: "identity"
+  method: "adaptive quadrature at d in {0, 0.3, 0.9}"
+  tolerance: "1e-12 relative"
+- id: eq38-monotone-wording
+  stage: 3
+  where: "text before eq. (38)"
+  statement: "Since p(r)r is a monotonically decreasing function"
+  paper_value: "decreasing"
+  method: "consistency with Chebyshev's inequality (C1)-(C2) and with the text before (30)"
+  tolerance: "logical"
+- id: eq42-first-estimate
+  stage: 3
+  where: "eq. (42)"
+  statement: "putting p2 into (26) yields delta_z = (C1z + C2z) Pz"
+  paper_value: "coefficient of C2z equals 1"
+  method: "(4/(pi X)) ∫ f p2 rho drho by graded Gauss quadrature on the d-grid"
+  tolerance: "1e-12"
+- id: text-figure2-equation-refs
+  stage: 3
+  where: "text after eq. (41)"
+  statement: "the values of b1 in eqn (21) and b2 in eqn (25)"
+  paper_value: "eqns (21), (25)"
+  method: "read"
+  tolerance: "logical"

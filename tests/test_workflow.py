@@ -1,0 +1,79 @@
+"""End to end: the workflow on a tiny config in a temporary folder."""
+
+import json
+import re
+
+import yaml
+
+from bindercontact import claims, io
+from conftest import ROOT, copy_workflow, run_snakemake
+
+STAGE_OUTPUTS = {
+    "1": ["results/kernel/kernel.nc", "results/claims/claims_1.json", "results/figures/fig_A1.png"],
+    "2": ["results/hfunc/H.nc", "results/claims/claims_2.json", "results/figures/fig_H.png"],
+    "3": ["results/bounds/b_curves.nc", "results/claims/claims_3.json", "results/figures/fig_2.png"],
+}
+
+
+def test_full_run_builds_every_stage(tiny_run):
+    for stage, outputs in STAGE_OUTPUTS.items():
+        for out in outputs:
+            assert (tiny_run / out).stat().st_size > 0, out
+        judged = json.loads((tiny_run / f"results/claims/claims_{stage}.json").read_text())
+        assert {c["id"] for c in judged} == set(claims.ledger(stage))
+        assert all(c["verdict"] in claims.VERDICTS for c in judged)
+    ds = io.read_dataset(tiny_run / "results/kernel/kernel.nc")
+    assert json.loads(ds.attrs["config"])["n_linear"] == 20
+    assert not list((tiny_run / "results").rglob("*.tmp"))
+
+
+def test_second_run_has_nothing_to_do(tiny_run):
+    proc = run_snakemake(tiny_run, "--dry-run")
+    assert "Nothing to be done" in proc.stdout + proc.stderr
+
+
+def planned_rules(workdir, *args) -> set[str]:
+    """The rules a dry run would execute (from lines 'rule NAME:' / 'localrule NAME:')."""
+    proc = run_snakemake(workdir, "--dry-run", *args)
+    return set(re.findall(r"^(?:local)?rule (\w+):", proc.stdout + proc.stderr, flags=re.M)) - {"all"}
+
+
+def test_plot_setting_reruns_only_figures(tiny_run, tmp_path):
+    cfg = yaml.safe_load((tiny_run / "config/config.yaml").read_text())
+    cfg["plot"]["dpi"] = 61
+    alt = tmp_path / "alt.yaml"
+    alt.write_text(yaml.safe_dump(cfg))
+    assert planned_rules(tiny_run, "--configfile", str(alt)) == {"fig_A1", "fig_H", "fig_2"}
+
+
+def test_stage_config_change_reruns_only_that_stage(tiny_run, tmp_path):
+    cfg = yaml.safe_load((tiny_run / "config/config.yaml").read_text())
+    cfg["hfunc"]["n_d"] = 10
+    alt = tmp_path / "alt.yaml"
+    alt.write_text(yaml.safe_dump(cfg))
+    assert planned_rules(tiny_run, "--configfile", str(alt)) == {"hfunc", "hfunc_claims", "fig_H"}
+
+
+def test_forcerun_of_a_stage_reruns_it_and_its_dependents(tiny_run):
+    assert planned_rules(tiny_run, "--forcerun", "bounds") == {"bounds", "bounds_claims", "fig_2"}
+
+
+def test_lint_is_clean(tmp_path):
+    work = copy_workflow(tmp_path)
+    proc = run_snakemake(work, "--lint", check=False)
+    assert proc.returncode == 0, proc.stdout + proc.stderr
+    assert "Lints for" not in proc.stdout + proc.stderr
+
+
+def test_bad_config_rejected_before_any_job(tmp_path):
+    cfg = yaml.safe_load((ROOT / "tests/data/tiny_config.yaml").read_text())
+    cfg["bounds"]["d_max"] = 1.5
+    bad = tmp_path / "bad.yaml"
+    bad.write_text(yaml.safe_dump(cfg))
+    work = copy_workflow(tmp_path / "w" if (tmp_path / "w").mkdir() is None else tmp_path, bad)
+    proc = run_snakemake(work, check=False)
+    out = proc.stdout + proc.stderr
+    assert proc.returncode != 0
+    assert "bounds.d_max = 1.5" in out and "allowed: < 1" in out
+    assert "Traceback" not in out
+    assert not (work / "results").exists()
