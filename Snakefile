@@ -18,6 +18,7 @@ include: "workflow/rules/common.smk"
 include: "workflow/rules/kernel.smk"
 include: "workflow/rules/hfunc.smk"
 include: "workflow/rules/bounds.smk"
+include: "workflow/rules/report.smk"
 
 
 rule all:
@@ -26,3 +27,4 @@ rule all:
         rules.stage1.input,
         rules.stage2.input,
         rules.stage3.input,
+        rules.report.output,

@@ -3,6 +3,7 @@
 import json
 import re
 
+import pytest
 import yaml
 
 from bindercontact import claims, io
@@ -38,20 +39,19 @@ def planned_rules(workdir, *args) -> set[str]:
     return set(re.findall(r"^(?:local)?rule (\w+):", proc.stdout + proc.stderr, flags=re.M)) - {"all"}
 
 
-def test_plot_setting_reruns_only_figures(tiny_run, tmp_path):
+@pytest.mark.parametrize(
+    "section,key,value,expected",
+    [
+        ("plot", "dpi", 61, {"fig_A1", "fig_H", "fig_2"}),
+        ("hfunc", "n_d", 10, {"hfunc", "hfunc_claims", "fig_H"}),
+    ],
+)
+def test_config_change_reruns_only_what_depends_on_it(tiny_run, tmp_path, section, key, value, expected):
     cfg = yaml.safe_load((tiny_run / "config/config.yaml").read_text())
-    cfg["plot"]["dpi"] = 61
+    cfg[section][key] = value
     alt = tmp_path / "alt.yaml"
     alt.write_text(yaml.safe_dump(cfg))
-    assert planned_rules(tiny_run, "--configfile", str(alt)) == {"fig_A1", "fig_H", "fig_2"}
-
-
-def test_stage_config_change_reruns_only_that_stage(tiny_run, tmp_path):
-    cfg = yaml.safe_load((tiny_run / "config/config.yaml").read_text())
-    cfg["hfunc"]["n_d"] = 10
-    alt = tmp_path / "alt.yaml"
-    alt.write_text(yaml.safe_dump(cfg))
-    assert planned_rules(tiny_run, "--configfile", str(alt)) == {"hfunc", "hfunc_claims", "fig_H"}
+    assert planned_rules(tiny_run, "--configfile", str(alt)) == expected
 
 
 def test_forcerun_of_a_stage_reruns_it_and_its_dependents(tiny_run):

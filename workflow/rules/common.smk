@@ -5,6 +5,10 @@ FIGURES = f"{RESULTS}/figures"
 CLAIMS = f"{RESULTS}/claims"
 LOGS = f"{RESULTS}/logs"
 
+# What the report collects: each stage's claims file and figures.
+STAGE_CLAIMS = [f"{CLAIMS}/claims_{stage}.json" for stage in ("1", "2", "3")]
+STAGE_FIGURES = [f"{FIGURES}/{name}.png" for name in ("fig_A1", "fig_H", "fig_2")]
+
 
 def plot_style():
     """Figure-only settings: changing them reruns figure rules and nothing else."""
