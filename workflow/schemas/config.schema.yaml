@@ -28,7 +28,7 @@ properties:
     required: [n_d, d_max, coarse_n]
     properties:
       n_d: {type: integer, minimum: 7, description: "Chebyshev points in d for the fit (>= 7 for 6 coefficients)"}
-      d_max: {$ref: "#/definitions/shape_parameter", exclusiveMinimum: 0}
+      d_max: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1, description: "largest shape parameter d (0 < d_max < 1)"}
       coarse_n:
         type: array
         minItems: 1
@@ -41,7 +41,7 @@ properties:
     required: [n_d, d_max, n_rho, n_t]
     properties:
       n_d: {$ref: "#/definitions/count"}
-      d_max: {$ref: "#/definitions/shape_parameter", exclusiveMinimum: 0}
+      d_max: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1, description: "largest shape parameter d (0 < d_max < 1)"}
       n_rho: {$ref: "#/definitions/count"}
       n_t: {$ref: "#/definitions/count"}
   plot:
