@@ -28,3 +28,7 @@ rule all:
         rules.stage2.input,
         rules.stage3.input,
         rules.report.output,
+        rules.used_config.output,
+
+
+include: "workflow/rules/archive.smk"

@@ -17,6 +17,7 @@ def copy_workflow(dest: Path, config: Path | None = None) -> Path:
     shutil.copy(ROOT / "Snakefile", dest / "Snakefile")
     shutil.copytree(ROOT / "workflow", dest / "workflow")
     shutil.copytree(ROOT / "config", dest / "config")
+    shutil.copy(ROOT / "requirements.lock", dest / "requirements.lock")
     if config is not None:
         shutil.copy(config, dest / "config" / "config.yaml")
     return dest

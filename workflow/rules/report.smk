@@ -15,3 +15,16 @@ rule report:
         "../envs/bindercontact.yaml"
     script:
         "../scripts/report.py"
+
+
+rule used_config:
+    output:
+        yaml=f"{RESULTS}/report/config_used.yaml",
+    params:
+        cfg={name: section(name) for name in sorted(config)},
+    log:
+        f"{LOGS}/used_config.log",
+    conda:
+        "../envs/bindercontact.yaml"
+    script:
+        "../scripts/used_config.py"

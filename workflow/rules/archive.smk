@@ -1,0 +1,16 @@
+# Archived replication artifacts: `snakemake --cores 2 results/archive/NAME.tar.gz`.
+
+
+rule archive:
+    input:
+        rules.all.input,
+        config=rules.used_config.output.yaml,
+        lock="requirements.lock",
+    output:
+        tar=f"{RESULTS}/archive/{{name}}.tar.gz",
+    log:
+        f"{LOGS}/archive_{{name}}.log",
+    conda:
+        "../envs/bindercontact.yaml"
+    script:
+        "../scripts/archive.py"
