@@ -10,7 +10,7 @@ STAMP  := $(VENV)/.installed
 .PHONY: all test test-all lint env clean-results
 
 all: $(STAMP)
-	OPENBLAS_NUM_THREADS=1 $(BIN)/snakemake --cores $(CORES)
+	OPENBLAS_NUM_THREADS=1 $(BIN)/snakemake --cores $(CORES) --workflow-profile workflow/profiles/default
 
 test: $(STAMP)
 	OPENBLAS_NUM_THREADS=1 $(BIN)/python -m pytest -q
