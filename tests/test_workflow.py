@@ -77,3 +77,12 @@ def test_bad_config_rejected_before_any_job(tmp_path):
     assert "bounds.d_max = 1.5" in out and "allowed: < 1" in out
     assert "Traceback" not in out
     assert not (work / "results").exists()
+
+
+def test_snakemake_report_has_every_figure_with_caption(tiny_run):
+    run_snakemake(tiny_run, "--report", "report.html")
+    text = (tiny_run / "report.html").read_text(errors="replace")
+    for fig in ("fig_A1.png", "fig_H.png", "fig_2.png"):
+        assert fig in text
+    for category in ("Stage 1: ring kernel", "Stage 2: H(d)", "Stage 3: bounds"):
+        assert category in text
