@@ -7,7 +7,7 @@ BIN    := $(VENV)/bin
 CORES  ?= 2
 STAMP  := $(VENV)/.installed
 
-.PHONY: all test test-all lint env clean-results
+.PHONY: all test test-all test-slurm lint env clean-results
 
 all: $(STAMP)
 	OPENBLAS_NUM_THREADS=1 $(BIN)/snakemake --cores $(CORES) --workflow-profile workflow/profiles/default
@@ -16,7 +16,11 @@ test: $(STAMP)
 	OPENBLAS_NUM_THREADS=1 $(BIN)/python -m pytest -q
 
 test-all: $(STAMP)
-	OPENBLAS_NUM_THREADS=1 $(BIN)/python -m pytest -q -m "slow or not slow"
+	OPENBLAS_NUM_THREADS=1 $(BIN)/python -m pytest -q -m "not slurm"
+
+# Needs root: brings up a single-node SLURM on localhost (tests/slurm/cluster.sh).
+test-slurm: $(STAMP)
+	OPENBLAS_NUM_THREADS=1 $(BIN)/python -m pytest -q -m slurm
 
 lint: $(STAMP)
 	$(BIN)/snakemake --lint
