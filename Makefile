@@ -7,7 +7,7 @@ BIN    := $(VENV)/bin
 CORES  ?= 2
 STAMP  := $(VENV)/.installed
 
-.PHONY: all test test-all test-slurm lint env clean-results
+.PHONY: all test test-all test-slurm lint env clean-results gmsh-system-libraries
 
 all: $(STAMP)
 	OPENBLAS_NUM_THREADS=1 $(BIN)/snakemake --cores $(CORES) --workflow-profile workflow/profiles/default
@@ -31,7 +31,14 @@ $(STAMP): pyproject.toml requirements.lock
 	test -x $(BIN)/python || $(PYTHON) -m venv $(VENV)
 	$(BIN)/python -m pip install --quiet --upgrade pip
 	$(BIN)/python -m pip install --quiet -c requirements.lock -e ".[workflow,test]"
+	$(BIN)/python -c "import gmsh" 2>/dev/null || $(MAKE) gmsh-system-libraries
 	touch $(STAMP)
+
+# gmsh's wheel links X11/OpenGL libraries that a minimal Debian lacks.
+GMSH_LIBS := libglu1-mesa libgl1 libxrender1 libxcursor1 libxft2 libxinerama1 libgomp1
+gmsh-system-libraries:
+	apt-get update -qq && apt-get install -y -qq $(GMSH_LIBS)
+	$(BIN)/python -c "import gmsh"
 
 clean-results:
 	rm -rf results/kernel results/hfunc results/bounds results/normal results/tangential \

@@ -18,6 +18,8 @@ include: "workflow/rules/common.smk"
 include: "workflow/rules/kernel.smk"
 include: "workflow/rules/hfunc.smk"
 include: "workflow/rules/bounds.smk"
+include: "workflow/rules/normal.smk"
+include: "workflow/rules/adequacy.smk"
 include: "workflow/rules/report.smk"
 
 
@@ -27,6 +29,8 @@ rule all:
         rules.stage1.input,
         rules.stage2.input,
         rules.stage3.input,
+        rules.stage4.input,
+        rules.adequacy_stage.input,
         rules.report.output,
         rules.used_config.output,
 

@@ -15,3 +15,67 @@ bounds:
   n_t: 101
 plot:
   dpi: 150
+scene:
+  # The paper's Fig. 4 scene (stages 4-6 and the adequacy stage use it).
+  h0_over_a: 0.25
+  nu1: 0.2
+  d: [0.0, 0.25, 0.5]
+adequacy:
+  # FEM against the reduced model: sweep axes (ascending), thin-layer study,
+  # convergence point and levels, FEM resolution (mesh grading, truncation radius L/a).
+  h0: [0.02, 0.1, 0.25]
+  nu2: [0.0, 0.3, 0.45]
+  stiffness_ratio: [0.1, 1.0, 10.0]
+  d: [0.0, 0.5]
+  h0_thin: [0.01, 0.02, 0.05]
+  convergence_point: {h0: 0.1, nu2: 0.3, stiffness_ratio: 1.0, d: 0.25}
+  gradings: [0.125, 0.18, 0.25, 0.35, 0.5]
+  radii: [10.0, 30.0, 100.0, 300.0, 1000.0]
+  grading: 0.35
+  L: 1000.0
+  check_grading: 0.18
+adequacy_cost:
+  point: {h0: 0.1, nu2: 0.3, stiffness_ratio: 1.0, d: 0.25}
+  grading: 0.35
+  target_grading: 0.18
+  repeats_closed: 200
+  repeats_reduced: 20
+  repeats_fem: 3
+model_choice:
+  tolerances: [0.01, 0.05]
+normal:
+  # Stage 4 sweep (the Fig. 4 scene above): E1/E2 log grid, each method's resolution,
+  # and the extreme ratios at which the limits (17), (20), (22), (24) are measured.
+  ratios: {lo: 1.0e-3, hi: 1.0e+3, n: 61}
+  methods_resolution:
+    accurate: {}
+    paper: {N: 160, M: 4}
+    paper-exact-kernel: {N: 160, M: 4}
+  extreme_ratios: [1.0e-8, 1.0e-6, 1.0e+6, 1.0e+8]
+normal_convergence:
+  ratios: [0.01, 1.0, 100.0]
+  d: 0.25
+  N_values: [5, 10, 20, 40, 80, 160, 320]
+  M_values: [1, 2, 4, 8]
+  accurate_steps: [2, 3, 4, 5, 6, 7, 8, 9, 10, 12, 14]
+normal_stability:
+  ratios: {lo: 1.0e-6, hi: 1.0e+6, n: 25}
+  h0_values: [0.01, 0.25, 1.0]
+  d_values: [0.0, 0.5, 0.999]
+  paper_N: 40
+  paper_M: 4
+  gauss_N: [10, 40, 160]
+  gauss_M: [1, 2, 4, 8, 16]
+  coarse_resolution: {levels: 4, order: 4}
+normal_cost:
+  # Benchmark at one scene point: medians of repeats, single-threaded (OPENBLAS_NUM_THREADS=1).
+  ratio: 1.0
+  d: 0.25
+  repeats: 7
+  cold_repeats: 3
+  accurate_steps: [3, 4, 5, 6, 7, 8, 10, 12]
+  paper_N: [10, 20, 40, 80, 160, 320]
+  paper_M: 4
+  generic_steps: [3, 4, 5, 6]
+  targets: [1.0e-8, 1.0e-6, 1.0e-4]
+  sweep_points: 61

@@ -8,7 +8,7 @@ import time
 
 import pytest
 
-from bindercontact import io
+from bindercontact import archive, io
 from conftest import ROOT, SNAKEMAKE, copy_workflow, run_snakemake
 
 TINY = ROOT / "tests" / "data" / "tiny_config.yaml"
@@ -33,7 +33,7 @@ def all_outputs_valid(results):
 
 
 @pytest.mark.parametrize("sig", [signal.SIGTERM, signal.SIGKILL], ids=["SIGTERM", "SIGKILL"])
-def test_interrupted_run_then_rerun_completes_with_valid_outputs(tmp_path, sig):
+def test_interrupted_run_then_rerun_completes_with_valid_outputs(tiny_run, tmp_path, sig):
     work = copy_workflow(tmp_path, TINY)
     env = dict(os.environ, OPENBLAS_NUM_THREADS="1")
     proc = subprocess.Popen(SNAKEMAKE + ["--cores", "1"], cwd=work, env=env, start_new_session=True,
@@ -49,7 +49,7 @@ def test_interrupted_run_then_rerun_completes_with_valid_outputs(tmp_path, sig):
     if sig == signal.SIGKILL:  # a killed snakemake cannot release its lock: the documented recovery
         run_snakemake(work, "--unlock")
     run_snakemake(work, "--rerun-incomplete")
-    assert all_outputs_valid(work / "results") == 3
+    assert all_outputs_valid(work / "results") == len(list((tiny_run / "results").rglob("*.nc")))
     assert "Nothing to be done" in run_snakemake(work, "--dry-run").stdout
 
 
@@ -58,6 +58,9 @@ def test_two_rebuilds_are_identical_in_content(tiny_run, tmp_path):
     run_snakemake(other)
     for nc in sorted((tiny_run / "results").rglob("*.nc")):
         twin = other / nc.relative_to(tiny_run)
-        assert io.content_hash(io.read_dataset(nc)) == io.content_hash(io.read_dataset(twin)), nc.name
+        # exact equality (rtol = 0) of every variable except wall-clock timings
+        assert archive.compare_netcdf(nc, twin, rtol=0.0) == [], nc.name
+        if not any(archive.is_timing(v) for v in io.read_dataset(nc).variables.values()):
+            assert io.content_hash(io.read_dataset(nc)) == io.content_hash(io.read_dataset(twin)), nc.name
     for js in sorted((tiny_run / "results" / "claims").glob("*.json")):
         assert js.read_text() == (other / js.relative_to(tiny_run)).read_text(), js.name

@@ -13,6 +13,11 @@ STAGE_OUTPUTS = {
     "1": ["results/kernel/kernel.nc", "results/claims/claims_1.json", "results/figures/fig_A1.png"],
     "2": ["results/hfunc/H.nc", "results/claims/claims_2.json", "results/figures/fig_H.png"],
     "3": ["results/bounds/b_curves.nc", "results/claims/claims_3.json", "results/figures/fig_2.png"],
+    "4": ["results/normal/sweep.nc", "results/normal/convergence.nc", "results/normal/stability.nc",
+          "results/normal/cost.nc", "results/claims/claims_4.json", "results/figures/fig_stability.png",
+          "results/figures/fig_normal_convergence.png"],
+    "adequacy": ["results/adequacy/adequacy.nc", "results/adequacy/model_choice.nc",
+                 "results/claims/claims_adequacy.json", "results/figures/fig_model_choice.png"],
 }
 
 
@@ -42,8 +47,8 @@ def planned_rules(workdir, *args) -> set[str]:
 @pytest.mark.parametrize(
     "section,key,value,expected",
     [
-        ("plot", "dpi", 61, {"fig_A1", "fig_H", "fig_2"}),
-        ("hfunc", "n_d", 10, {"hfunc", "hfunc_claims", "fig_H"}),
+        ("plot", "dpi", 61, "every fig_ rule"),
+        ("hfunc", "n_d", 10, {"hfunc", "hfunc_claims", "fig_H", "report", "used_config"}),
     ],
 )
 def test_config_change_reruns_only_what_depends_on_it(tiny_run, tmp_path, section, key, value, expected):
@@ -51,11 +56,21 @@ def test_config_change_reruns_only_what_depends_on_it(tiny_run, tmp_path, sectio
     cfg[section][key] = value
     alt = tmp_path / "alt.yaml"
     alt.write_text(yaml.safe_dump(cfg))
-    assert planned_rules(tiny_run, "--configfile", str(alt)) == expected
+    planned = planned_rules(tiny_run, "--configfile", str(alt))
+    if expected == "every fig_ rule":
+        # the figures, the report that shows them, and the record of the config used
+        expected = {r for r in all_rules(tiny_run) if r.startswith("fig_")} | {"report", "used_config"}
+        assert len(expected) >= 5
+    assert planned == expected
+
+
+def all_rules(workdir) -> set[str]:
+    proc = run_snakemake(workdir, "--list-rules")
+    return set(proc.stdout.split())
 
 
 def test_forcerun_of_a_stage_reruns_it_and_its_dependents(tiny_run):
-    assert planned_rules(tiny_run, "--forcerun", "bounds") == {"bounds", "bounds_claims", "fig_2"}
+    assert planned_rules(tiny_run, "--forcerun", "bounds") == {"bounds", "bounds_claims", "fig_2", "report"}
 
 
 def test_lint_is_clean(tmp_path):

@@ -126,6 +126,11 @@ def _compare_numbers(a, b, rtol: float) -> bool:
     return bool(np.array_equal(a, b))
 
 
+def is_timing(var) -> bool:
+    """A wall-clock time (units of s) or a number derived from one: not reproducible."""
+    return var.attrs.get("units") == "s" or bool(var.attrs.get("timing_derived", 0))
+
+
 def compare_netcdf(old: Path, new: Path, rtol: float) -> list[str]:
     """Differences between two NetCDF files: variables, shapes, values (rtol)."""
     a, b = read_dataset(old), read_dataset(new)
@@ -133,11 +138,10 @@ def compare_netcdf(old: Path, new: Path, rtol: float) -> list[str]:
     if set(a.variables) != set(b.variables):
         diffs.append(f"{new.name}: variables differ: {sorted(set(a.variables) ^ set(b.variables))}")
         return diffs
-    timings = bool(a.attrs.get("contains_timings", 0))
     for name in sorted(map(str, a.variables)):
         if a[name].dims != b[name].dims:
             diffs.append(f"{new.name}:{name}: dims {a[name].dims} != {b[name].dims}")
-        elif timings and a[name].attrs.get("units") == "s":
+        elif is_timing(a[name]):
             continue  # wall times: compared by structure only
         elif not _compare_numbers(a[name].values, b[name].values, rtol):
             diffs.append(f"{new.name}:{name}: values differ beyond rtol={rtol:g}")

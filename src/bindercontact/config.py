@@ -45,12 +45,13 @@ def _describe(err: jsonschema.ValidationError) -> str:
 
 
 def _grid_problems(cfg, path="") -> list[str]:
-    """Lists under keys named like grids must be strictly increasing; ranges min < max."""
+    """Numeric lists must be strictly increasing; ranges need min < max (or lo < hi)."""
     out = []
     if isinstance(cfg, dict):
-        if {"min", "max"} <= set(cfg) and all(isinstance(cfg[k], (int, float)) for k in ("min", "max")):
-            if not cfg["min"] < cfg["max"]:
-                out.append(f"{path}: min = {cfg['min']!r} must be below max = {cfg['max']!r}")
+        for lo, hi in (("min", "max"), ("lo", "hi")):
+            if {lo, hi} <= set(cfg) and all(isinstance(cfg[k], (int, float)) for k in (lo, hi)):
+                if not cfg[lo] < cfg[hi]:
+                    out.append(f"{path}: {lo} = {cfg[lo]!r} must be below {hi} = {cfg[hi]!r}")
         for k, v in cfg.items():
             out.extend(_grid_problems(v, f"{path}.{k}" if path else str(k)))
     elif isinstance(cfg, list) and cfg and all(isinstance(v, (int, float)) and not isinstance(v, bool) for v in cfg):

@@ -105,3 +105,110 @@ def fig_2(ds: xr.Dataset, path, dpi: int = 150) -> Path:
         ax2.set(xlabel="d", ylabel="max relative gap (%)", title="gap between the bounds")
         ax2.legend()
         return save(fig, path, dpi)
+
+
+def fig_adequacy(ds: xr.Dataset, path, dpi: int = 150) -> Path:
+    """The reduced model against FEM: its worst relative error over the stiffness ratio
+    and d versus h0/a, per nu2 and binder modulus; and the rigid-particle thin-layer
+    limit C_FEM/C1z - 1 versus h0/a (it vanishes only with E2 = M2)."""
+    with plt.rc_context(STYLE):
+        fig, (ax, ax2) = plt.subplots(1, 2, figsize=(9.0, 3.8))
+        worst = abs(ds.rel_error).max(("stiffness_ratio", "d"))
+        for i, nu2 in enumerate(ds.nu2.values):
+            for model, ls in zip(ds.model.values, ("-", "--", ":")):
+                ax.plot(ds.h0, 100 * worst.sel(nu2=nu2, model=model), ls, color=f"C{i}", marker="o", ms=3,
+                        label=f"nu2 = {nu2:g}, {model}")
+        ax.set(xlabel="h0/a", ylabel="max |C_model/C_FEM - 1| (%)", yscale="log",
+               title="modelling error against FEM")
+        ax.axhline(1, color="k", lw=0.5)
+        ax.axhline(5, color="k", lw=0.5, ls="--")
+        ax.legend(fontsize=6)
+        for i, nu2 in enumerate(ds.nu2.values):
+            for modulus, ls in zip(ds.modulus.values, ("-", "--")):
+                ax2.plot(ds.h0_thin, 100 * ds.thin_error.sel(nu2=nu2, modulus=modulus), ls, color=f"C{i}",
+                         marker="o", ms=3, label=f"nu2 = {nu2:g}, E2 = {modulus}")
+        ax2.set(xlabel="h0/a", ylabel="C_FEM/C1z - 1 (%)", title="rigid particle: binder alone")
+        ax2.legend(fontsize=6)
+        return save(fig, path, dpi)
+
+
+def fig_model_choice(ds: xr.Dataset, path, dpi: int = 150) -> Path:
+    """The model-choice map: for each tolerance and nu2, the cheapest model that meets
+    it over (E1/M2, h0/a), at the smallest d of the sweep."""
+    from matplotlib.colors import ListedColormap
+
+    tols, nus = ds.tol.values, ds.nu2.values
+    cmap = ListedColormap(["0.6", "C2", "C0", "C3"])
+    with plt.rc_context(STYLE):
+        fig, axes = plt.subplots(len(tols), len(nus), figsize=(2.6 * len(nus), 2.3 * len(tols)),
+                                 squeeze=False, sharex=True, sharey=True)
+        for i, tol in enumerate(tols):
+            for j, nu2 in enumerate(nus):
+                ax = axes[i, j]
+                ax.grid(False)
+                c = ds.choice.sel(tol=tol, nu2=nu2).isel(d=0).transpose("h0", "stiffness_ratio")
+                ax.pcolormesh(np.arange(ds.sizes["stiffness_ratio"] + 1), np.arange(ds.sizes["h0"] + 1),
+                              c.values, cmap=cmap, vmin=-1.5, vmax=2.5)
+                ax.set_xticks(np.arange(ds.sizes["stiffness_ratio"]) + 0.5,
+                              [f"{v:g}" for v in ds.stiffness_ratio.values])
+                ax.set_yticks(np.arange(ds.sizes["h0"]) + 0.5, [f"{v:g}" for v in ds.h0.values])
+                ax.set_title(f"tol {tol:.0%}, nu2 = {nu2:g}", fontsize=8)
+                if i == len(tols) - 1:
+                    ax.set_xlabel("E1/M2")
+                if j == 0:
+                    ax.set_ylabel("h0/a")
+        names = ["none"] + [str(c) for c in ds.candidate.values]
+        handles = [plt.Rectangle((0, 0), 1, 1, color=cmap(k)) for k in range(4)]
+        fig.legend(handles, names, loc="lower center", ncol=4, fontsize=7, bbox_to_anchor=(0.5, -0.04))
+        return save(fig, path, dpi)
+
+
+def fig_normal_convergence(ds: xr.Dataset, path, dpi: int = 150) -> Path:
+    """Stage 4 convergence: |error| of the Appendix A scheme against N (each M, both
+    kernels) and of the accurate method against its unknowns, at each ratio."""
+    with plt.rc_context(STYLE):
+        ratios = ds.ratio.values
+        fig, axes = plt.subplots(1, len(ratios) + 1, figsize=(3.3 * (len(ratios) + 1), 3.6), squeeze=False)
+        axes = axes[0]
+        for ax, r in zip(axes, ratios):
+            for i, M in enumerate(ds.M.values):
+                for kernel, ls in (("exact", "-"), ("approx", ":")):
+                    err = abs(ds.rel_error_paper.sel(kernel=kernel, M=M, ratio=r))
+                    ax.loglog(ds.N, err, ls, color=f"C{i}", marker="o", ms=3,
+                              label=f"2M = {2 * int(M)}, {'I' if kernel == 'exact' else 'I_a'}")
+            ax.set(xlabel="N (uniform intervals)", ylabel="|C/C_ref - 1|", title=f"Appendix A, E1/E2 = {r:g}")
+        axes[0].legend(fontsize=6)
+        ax = axes[-1]
+        for i, r in enumerate(ratios):
+            err = np.maximum(abs(ds.rel_error_accurate.sel(ratio=r)), 1e-17)
+            ax.semilogy(ds.unknowns_accurate, err, "-o", color=f"C{i}", ms=3, label=f"error, E1/E2 = {r:g}")
+            ax.semilogy(ds.unknowns_accurate, np.maximum(ds.error_estimate_accurate.sel(ratio=r), 1e-17), "--",
+                        color=f"C{i}", label=f"estimate, E1/E2 = {r:g}")
+        ax.axhline(1e-10, color="k", lw=0.6)
+        ax.set(xlabel="unknowns", ylabel="|C/C_ref - 1|", title="accurate method")
+        ax.legend(fontsize=6)
+        return save(fig, path, dpi)
+
+
+def fig_stability(ds: xr.Dataset, path, dpi: int = 150) -> Path:
+    """Stage 4 stability map over E1/E2: the Appendix A scheme's error, the accurate
+    method's error and estimate, the condition number, and eps N (edge-layer cells)."""
+    with plt.rc_context(STYLE):
+        fig, axes = plt.subplots(1, 3, figsize=(11.0, 3.6))
+        r = ds.ratio.values
+        for i, h0 in enumerate(ds.h0.values):
+            for j, d in enumerate(ds.d.values):
+                sel = dict(h0=h0, d=d)
+                color, ls = f"C{i}", ("-", "--", ":", "-.")[j % 4]
+                lab = f"h0/a = {h0:g}, d = {d:g}"
+                axes[0].loglog(r, abs(ds.rel_error_paper.sel(scheme="paper-exact-kernel", **sel)), ls, color=color,
+                               label=lab)
+                axes[1].loglog(r, np.maximum(abs(ds.rel_error_accurate.sel(**sel)), 1e-17), ls, color=color,
+                               label=lab)
+                axes[2].loglog(r, ds.condition_number.isel(system=0).sel(**sel), ls, color=color, label=lab)
+        axes[0].set(xlabel="E1/E2", ylabel="|C/C_ref - 1|", title="Appendix A scheme, exact kernel")
+        axes[1].set(xlabel="E1/E2", ylabel="|C/C_ref - 1|", title="accurate method (default)")
+        axes[1].axhline(1e-10, color="k", lw=0.6)
+        axes[2].set(xlabel="E1/E2", ylabel="1-norm condition number", title="conditioning")
+        axes[0].legend(fontsize=6)
+        return save(fig, path, dpi)

@@ -13,3 +13,61 @@ bounds:
   n_t: 11
 plot:
   dpi: 60
+scene:
+  h0_over_a: 0.25
+  nu1: 0.2
+  d: [0.0, 0.5]
+adequacy:
+  h0: [0.05, 0.2]
+  nu2: [0.0, 0.4]
+  stiffness_ratio: [0.1, 10.0]
+  d: [0.0]
+  h0_thin: [0.01, 0.02, 0.04]
+  convergence_point: {h0: 0.1, nu2: 0.3, stiffness_ratio: 1.0, d: 0.25}
+  gradings: [0.35, 0.5]
+  radii: [30.0, 100.0]
+  grading: 0.5
+  L: 1000.0
+  check_grading: 0.35
+adequacy_cost:
+  point: {h0: 0.1, nu2: 0.3, stiffness_ratio: 1.0, d: 0.25}
+  grading: 0.5
+  target_grading: 0.35
+  repeats_closed: 5
+  repeats_reduced: 2
+  repeats_fem: 1
+model_choice:
+  tolerances: [0.01, 0.05]
+normal:
+  ratios: [0.1, 1.0, 10.0]
+  methods_resolution:
+    accurate: {}
+    paper: {N: 10, M: 2}
+    paper-exact-kernel: {N: 10, M: 2}
+  extreme_ratios: [1.0e-8, 1.0e+8]
+normal_convergence:
+  ratios: [1.0]
+  d: 0.25
+  N_values: [10, 20, 40]
+  M_values: [1, 4]
+  accurate_steps: [3, 5, 7]
+normal_stability:
+  ratios: [1.0e-6, 1.0, 1.0e+6]
+  h0_values: [0.01]
+  d_values: [0.0, 0.999]
+  paper_N: 10
+  paper_M: 2
+  gauss_N: [10, 40]
+  gauss_M: [1, 2]
+  coarse_resolution: {levels: 4, order: 4}
+normal_cost:
+  ratio: 1.0
+  d: 0.25
+  repeats: 1
+  cold_repeats: 1
+  accurate_steps: [3, 6]
+  paper_N: [10]
+  paper_M: 4
+  generic_steps: [3]
+  targets: [1.0e-6, 1.0e-4]
+  sweep_points: 3

@@ -6,8 +6,14 @@ CLAIMS = f"{RESULTS}/claims"
 LOGS = f"{RESULTS}/logs"
 
 # What the report collects: each stage's claims file and figures.
-STAGE_CLAIMS = [f"{CLAIMS}/claims_{stage}.json" for stage in ("1", "2", "3")]
-STAGE_FIGURES = [f"{FIGURES}/{name}.png" for name in ("fig_A1", "fig_H", "fig_2")]
+STAGE_CLAIMS = [f"{CLAIMS}/claims_{stage}.json" for stage in ("1", "2", "3", "4", "adequacy")]
+STAGE_FIGURES = [
+    f"{FIGURES}/{name}.png"
+    for name in (
+        "fig_A1", "fig_H", "fig_2", "fig_normal_convergence", "fig_stability",
+        "fig_adequacy", "fig_model_choice",
+    )
+]
 
 
 def plot_style():
@@ -25,3 +31,24 @@ def section(name):
         return value
 
     return ordered(config[name])
+
+
+def normal_sweep_cfg(index):
+    """The sweep's settings for one chunk: one value of d of the Fig. 4 scene."""
+    cfg = section("normal")
+    return {
+        "ratios": cfg["ratios"],
+        "d_values": [config["scene"]["d"][int(index)]],
+        "h0_over_a": config["scene"]["h0_over_a"],
+        "nu1": config["scene"]["nu1"],
+        "methods_resolution": cfg["methods_resolution"],
+        "extreme_ratios": cfg["extreme_ratios"],
+    }
+
+
+def scene_params(name):
+    """A stage-4 config section with the scene's h0/a and nu1 added."""
+    return section(name) | {
+        "h0_over_a": config["scene"]["h0_over_a"],
+        "nu1": config["scene"]["nu1"],
+    }

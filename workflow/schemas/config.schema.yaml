@@ -2,7 +2,7 @@ $schema: "http://json-schema.org/draft-07/schema#"
 description: Configuration of the bindercontact replication workflow.
 type: object
 additionalProperties: false
-required: [kernel, hfunc, bounds, plot]
+required: [kernel, hfunc, bounds, plot, scene, adequacy, adequacy_cost, model_choice, normal, normal_convergence, normal_stability, normal_cost]
 definitions:
   count:
     type: integer
@@ -11,6 +11,65 @@ definitions:
     type: number
     minimum: 0
     exclusiveMaximum: 1
+  poisson_ratio:
+    type: number
+    exclusiveMinimum: -1
+    exclusiveMaximum: 0.5
+  positive:
+    type: number
+    exclusiveMinimum: 0
+  positive_grid:
+    type: array
+    minItems: 1
+    items: {$ref: "#/definitions/positive"}
+  d_grid:
+    type: array
+    minItems: 1
+    items: {$ref: "#/definitions/shape_parameter"}
+  fem_grading:
+    type: number
+    exclusiveMinimum: 0
+    maximum: 0.7
+  joint:
+    type: object
+    additionalProperties: false
+    required: [h0, nu2, stiffness_ratio, d]
+    properties:
+      h0: {$ref: "#/definitions/positive"}
+      nu2: {$ref: "#/definitions/poisson_ratio"}
+      stiffness_ratio: {$ref: "#/definitions/positive"}
+      d: {$ref: "#/definitions/shape_parameter"}
+  repeats:
+    type: integer
+    minimum: 1
+  ratio_axis:
+    description: "E1/E2 values: a list, or {lo, hi, n} for a log-spaced grid"
+    oneOf:
+      - {$ref: "#/definitions/positive_grid"}
+      - type: object
+        additionalProperties: false
+        required: [lo, hi, n]
+        properties:
+          lo: {$ref: "#/definitions/positive"}
+          hi: {$ref: "#/definitions/positive"}
+          n: {type: integer, minimum: 2}
+  accurate_resolution:
+    type: object
+    additionalProperties: false
+    properties:
+      levels: {type: integer, minimum: 2, maximum: 30}
+      order: {type: integer, minimum: 2, maximum: 30}
+      grading: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1}
+      coarse: {type: integer, minimum: 0}
+      rtol: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1}
+  paper_resolution:
+    type: object
+    additionalProperties: false
+    required: [N, M]
+    properties:
+      N: {type: integer, minimum: 2}
+      M: {type: integer, minimum: 1}
+      pz_rule: {enum: [exact, trapezoid, literal]}
 properties:
   kernel:
     description: Stage 1, the k-grid of I(k) and I_a(k).
@@ -51,3 +110,107 @@ properties:
     required: [dpi]
     properties:
       dpi: {type: integer, minimum: 50, maximum: 600}
+  scene:
+    description: The paper's Fig. 4 scene.
+    type: object
+    additionalProperties: false
+    required: [h0_over_a, nu1, d]
+    properties:
+      h0_over_a: {type: number, exclusiveMinimum: 0, maximum: 1, description: "binder thickness h0/a"}
+      nu1: {$ref: "#/definitions/poisson_ratio", description: "particle Poisson ratio (-1 < nu1 < 0.5)"}
+      d: {$ref: "#/definitions/d_grid"}
+  adequacy:
+    description: FEM reference against the reduced model (7).
+    type: object
+    additionalProperties: false
+    required: [h0, nu2, stiffness_ratio, d, h0_thin, convergence_point, gradings, radii, grading, L, check_grading]
+    properties:
+      h0: {$ref: "#/definitions/positive_grid", description: "h0/a of the sweep"}
+      nu2:
+        type: array
+        minItems: 1
+        items: {$ref: "#/definitions/poisson_ratio"}
+      stiffness_ratio: {$ref: "#/definitions/positive_grid", description: "E1/M2 of the sweep"}
+      d: {$ref: "#/definitions/d_grid"}
+      h0_thin: {type: array, minItems: 2, items: {$ref: "#/definitions/positive"}}
+      convergence_point: {$ref: "#/definitions/joint"}
+      gradings: {type: array, minItems: 2, items: {$ref: "#/definitions/fem_grading"}}
+      radii: {type: array, minItems: 2, items: {type: number, minimum: 5}}
+      grading: {$ref: "#/definitions/fem_grading"}
+      L: {type: number, minimum: 5, description: "truncation radius L/a of the particle"}
+      check_grading: {$ref: "#/definitions/fem_grading"}
+  adequacy_cost:
+    description: Timing of each model at one joint (median of repeats).
+    type: object
+    additionalProperties: false
+    required: [point, grading, target_grading, repeats_closed, repeats_reduced, repeats_fem]
+    properties:
+      point: {$ref: "#/definitions/joint"}
+      grading: {$ref: "#/definitions/fem_grading"}
+      target_grading: {$ref: "#/definitions/fem_grading"}
+      repeats_closed: {$ref: "#/definitions/repeats"}
+      repeats_reduced: {$ref: "#/definitions/repeats"}
+      repeats_fem: {$ref: "#/definitions/repeats"}
+  model_choice:
+    type: object
+    additionalProperties: false
+    required: [tolerances]
+    properties:
+      tolerances:
+        type: array
+        minItems: 1
+        items: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1}
+  normal:
+    description: Stage 4 sweep of the Fig. 4 scene.
+    type: object
+    additionalProperties: false
+    required: [ratios, methods_resolution, extreme_ratios]
+    properties:
+      ratios: {$ref: "#/definitions/ratio_axis"}
+      methods_resolution:
+        type: object
+        additionalProperties: false
+        required: [accurate]
+        properties:
+          accurate: {$ref: "#/definitions/accurate_resolution"}
+          paper: {$ref: "#/definitions/paper_resolution"}
+          paper-exact-kernel: {$ref: "#/definitions/paper_resolution"}
+      extreme_ratios: {$ref: "#/definitions/positive_grid"}
+  normal_convergence:
+    type: object
+    additionalProperties: false
+    required: [ratios, d, N_values, M_values, accurate_steps]
+    properties:
+      ratios: {$ref: "#/definitions/positive_grid"}
+      d: {$ref: "#/definitions/shape_parameter"}
+      N_values: {type: array, minItems: 2, items: {type: integer, minimum: 2}}
+      M_values: {type: array, minItems: 1, items: {type: integer, minimum: 1}}
+      accurate_steps: {type: array, minItems: 2, items: {type: integer, minimum: 2, maximum: 24}}
+  normal_stability:
+    type: object
+    additionalProperties: false
+    required: [ratios, h0_values, d_values, paper_N, paper_M, gauss_N, gauss_M, coarse_resolution]
+    properties:
+      ratios: {$ref: "#/definitions/ratio_axis"}
+      h0_values: {$ref: "#/definitions/positive_grid"}
+      d_values: {$ref: "#/definitions/d_grid"}
+      paper_N: {type: integer, minimum: 2}
+      paper_M: {type: integer, minimum: 1}
+      gauss_N: {type: array, minItems: 1, items: {type: integer, minimum: 2}}
+      gauss_M: {type: array, minItems: 1, items: {type: integer, minimum: 1}}
+      coarse_resolution: {$ref: "#/definitions/accurate_resolution"}
+  normal_cost:
+    type: object
+    additionalProperties: false
+    required: [ratio, d, repeats, cold_repeats, accurate_steps, paper_N, paper_M, generic_steps, targets, sweep_points]
+    properties:
+      ratio: {$ref: "#/definitions/positive"}
+      d: {$ref: "#/definitions/shape_parameter"}
+      repeats: {$ref: "#/definitions/repeats"}
+      cold_repeats: {$ref: "#/definitions/repeats"}
+      accurate_steps: {type: array, minItems: 1, items: {type: integer, minimum: 2, maximum: 24}}
+      paper_N: {type: array, minItems: 1, items: {type: integer, minimum: 2}}
+      paper_M: {type: integer, minimum: 1}
+      generic_steps: {type: array, minItems: 1, items: {type: integer, minimum: 2, maximum: 12}}
+      targets: {type: array, minItems: 1, items: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1}}
+      sweep_points: {type: integer, minimum: 1}

@@ -1,8 +1,13 @@
-"""Build one stage's Dataset with a library function and write it as NetCDF."""
+"""Build one Dataset with a library function and write it as NetCDF.
+
+The function gets the rule's input NetCDF files (in order) as Datasets, then the
+rule's config section as keyword arguments.
+"""
 from bindercontact import io
 from bindercontact.workflow_support import logged, resolve
 
 with logged(snakemake):
     build = resolve(snakemake.params.builder)
-    ds = build(**snakemake.params.cfg)
+    inputs = [io.read_dataset(path) for path in snakemake.input]
+    ds = build(*inputs, **snakemake.params.cfg)
     io.write_dataset(ds, snakemake.output.nc, config=snakemake.params.cfg)

@@ -1,0 +1,56 @@
+- id: adequacy-E1-modulus
+  stage: adequacy
+  where: "eq. (3) with eq. (6)"
+  statement: "E1 in (6) is the particle's constraint modulus E1 = 2 G1 (1 - nu1)/(1 - 2 nu1)"
+  paper_value: "E1 = 2 G1 (1 - nu1)/(1 - 2 nu1)"
+  method: "FEM of a frictionless rigid punch on the particle against (1 - nu1^2)/(2 a E1) with E1 Young's modulus and with E1 the constrained modulus"
+  tolerance: "a modulus fits if FEM matches its value within FEM's error estimate + 1e-4; erratum if only Young's fits"
+- id: adequacy-E2-modulus
+  stage: adequacy
+  where: "eq. (3) with eq. (5)"
+  statement: "E2 in (5) is the binder's constraint modulus E2 = 2 G2 (1 - nu2)/(1 - 2 nu2)"
+  paper_value: "E2 = 2 G2 (1 - nu2)/(1 - 2 nu2)"
+  method: "FEM of the binder alone (rigid particle), C/C1z - 1 extrapolated to h0/a -> 0, with E2 = M2 and with E2 = Young's modulus"
+  tolerance: "intercept with M2 within 1e-3 of 0, with Young's modulus within 1e-3 of Y2/M2 - 1, for every nu2"
+- id: adequacy-thin-layer-h0
+  stage: adequacy
+  where: "eq. (5) and the sentence before it"
+  statement: "for a thin binder the normal strain is uniform across it: w2 = h p/E2"
+  paper_value: "approximation for a thin layer (no range stated)"
+  method: "FEM of the binder alone: C/C1z - 1 over h0/a per nu2, its limit and slope c(nu2) at h0/a -> 0"
+  tolerance: "the error vanishes as h0/a -> 0 (as adequacy-E2-modulus) and grows monotonically with h0/a"
+- id: adequacy-nu2-through-E2
+  stage: adequacy
+  where: "eqs. (3), (5), (7)"
+  statement: "the binder's Poisson ratio enters the normal compliance only through E2"
+  paper_value: "nu2 appears only in E2 (3)"
+  method: "sweep: spread over nu2 of the reduced model's (E2 = M2) relative error against FEM at fixed h0/a, E1/M2 and d"
+  tolerance: "spread <= 1 %"
+- id: adequacy-normal-pressure-only
+  stage: adequacy
+  where: "eq. (6) and the sentence before it"
+  statement: "the particle's displacement follows from Boussinesq's solution for the normal pressure p(r) alone"
+  paper_value: "half-space premise 'justifiable'; interface shear not considered"
+  method: "bonded over frictionless rigid punch (exact Mossakovskii/Boussinesq and FEM), and the reduced model's error against FEM at the stiffest binder and thinnest h0 of the sweep"
+  tolerance: "the neglected interface shear changes the particle's compliance by <= 1 %"
+- id: adequacy-validity-1pct
+  stage: adequacy
+  where: "Formulation ('two large particles with a thin layer of binder')"
+  statement: "the reduced model (7) represents the joint for a thin binder"
+  paper_value: "no range stated"
+  method: "sweep: reduced model (E2 = M2) against FEM, FEM's error estimate added; per nu2 the largest h0/a within 1 % at every E1/M2 and d"
+  tolerance: "reproduced if every point of the sweep's thinnest binder is within 1 %"
+- id: adequacy-validity-5pct
+  stage: adequacy
+  where: "Formulation ('two large particles with a thin layer of binder')"
+  statement: "the reduced model (7) represents the joint for a thin binder"
+  paper_value: "no range stated"
+  method: "as adequacy-validity-1pct at 5 %"
+  tolerance: "reproduced if every point of the sweep's thinnest binder is within 5 %"
+- id: adequacy-closed-form
+  stage: adequacy
+  where: "eq. (42), Conclusions"
+  statement: "the best estimate C1z + C2z is a good approximation for use as the particle interaction law"
+  paper_value: "agrees favorably with the discretized exact solutions"
+  method: "sweep: (42) with E2 = M2 against FEM, FEM's error estimate added"
+  tolerance: "reproduced if (42) is within 5 % wherever the reduced model (7) is"

@@ -1,0 +1,580 @@
+r"""A finite-element reference for the normal problem: full axisymmetric elasticity.
+
+The paper's governing equation (7) rests on three modelling choices: the particle is
+a half-space loaded by normal pressure only (Boussinesq), the binder is a thin layer
+in uniaxial strain (w2 = h p/E2, eq. 5), and E1, E2 are moduli of the right kind.
+This module solves the same joint without any of them, as axisymmetric linear
+elasticity, to measure how close (7) is to the physical joint.
+
+Geometry (cylindrical r, z; z = 0 is the mid-plane, a plane of symmetry, so only the
+upper half is modelled):
+
+* the **binder** fills 0 <= r <= a, 0 <= z <= h(r) = h0 (1 + d r^2/a^2) (eq. 1), with
+  shear modulus G2 and Poisson ratio nu2; its edge r = a is traction-free;
+* the **particle** (Young's modulus E1, Poisson ratio nu1) is perfectly bonded to the
+  binder along z = h(r). It stands in for a half-space: it fills the quarter-disk
+  of radius L about the point (0, h(a)) above the plane z = h(a), plus the lens
+  h(r) <= z <= h(a), r <= a, that the curved binder top leaves under that plane
+  (the lens vanishes for d = 0). The plane z = h(a) outside the bond, r > a, is
+  traction-free.
+
+Boundary conditions: u_r = 0 on the axis; u_z = 0 and zero shear on the binder's
+base z = 0 (symmetry); on the arc of radius L the traction of Boussinesq's point
+force P (at (0, h(a)), into the particle) is applied. The discrete far-field force
+P_h (the quadrature of that traction) is what the binder carries.
+
+The approach delta. Far from the bond the particle's displacement is a rigid
+translation -delta e_z plus the Boussinesq field u_B of the force P, which vanishes
+at infinity; delta is therefore the approach of the particle's far field (its
+centroid, for a large particle) to the mid-plane, the paper's convention (eq. 4).
+It is extracted from the work of the far-field traction t_B,
+
+.. math:: \delta = \Big(\int_{\Gamma_L} t_B\cdot u_h\,dA - \int_{\Gamma_L} t_B\cdot u_B\,dA\Big)\Big/P_h,
+
+with dA = 2 pi r ds. The first integral is the compliance functional f^T u_h =
+u_h^T K u_h, so delta inherits the doubled convergence rate of the energy; the
+second removes the O(a/L) part of the truncation, leaving an error O((a/L)^2) (the
+field's next multipole). The rigid-particle limit (E1 = inf) drops the particle:
+the bonded top z = h(r) is moved by -delta and P is the energy 2U/delta.
+
+Discretisation: quadratic isoparametric triangles (scikit-fem ``ElementTriP2`` on a
+``MeshTri2``), meshed with gmsh. The only singular point is the binder's edge at the
+bond, (a, h(a)), where binder, particle and free surface meet; element sizes grow
+linearly with the distance from it, ``size = max(h_min, grading * distance)``, up to
+the arc at L, and are capped at h0/n_layer inside the binder. With this grading the
+compliance error falls about threefold per refinement ``grading -> grading/sqrt(2)``
+(measured 2.7 to 3.3; fourfold is the asymptotic energy rate of quadratic elements)
+and the discrete compliance approaches from below (the discrete joint is stiffer).
+At the default grading 0.18 the error is 3e-5 to 4e-5 relative (against grading
+0.09) and a cold solve (mesh, assembly, solve) takes about 0.6 s single-threaded;
+it grows as a Poisson ratio approaches 1/2 (1e-4 at nu = 0.45 to 0.49, the mild
+volumetric locking of displacement elements). The mesh and the stiffness matrix split by
+material and by its shear and volumetric parts depend on the geometry (h0/a, d) and
+the resolution only; they are cached, so that a sweep over moduli and Poisson ratios
+on one geometry costs one sparse direct solve per point.
+
+Checks against exact results (tests/test_fem.py): the frictionless rigid punch,
+(1 - nu1^2)/(2 a E1) with E1 Young's modulus; the bonded rigid punch (Mossakovskii),
+(kappa - 1)/(8 G1 a ln kappa), kappa = 3 - 4 nu1; the rigid particle with nu2 = 0 and
+d = 0, exactly h0/(pi a^2 2 G2) = C1z.
+
+Units: any consistent set (moduli in Pa, lengths in m -> compliance in m/N). The
+work is done in units of a and of the binder's (or, for a punch, the particle's)
+shear modulus and scaled back.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, fields, replace
+from functools import lru_cache
+
+import numpy as np
+import scipy.sparse.linalg as spl
+
+from ._checks import as_float_array, broadcast, choice, in_range, poisson_ratio, positive, shape_parameter
+
+INTERFACES = ("frictionless", "bonded")
+
+
+# ------------------------------------------------------------------ moduli ----
+def shear_modulus(E, nu) -> np.ndarray:
+    """G = E/(2(1 + nu)) from Young's modulus E and Poisson ratio nu."""
+    return positive("E", E) / (2.0 * (1.0 + poisson_ratio("nu", nu)))
+
+
+def youngs_modulus(G, nu) -> np.ndarray:
+    """E = 2 G (1 + nu): Young's modulus from the shear modulus and Poisson ratio."""
+    return 2.0 * positive("G", G) * (1.0 + poisson_ratio("nu", nu))
+
+
+def constrained_modulus(G, nu) -> np.ndarray:
+    """M = 2 G (1 - nu)/(1 - 2 nu), the constrained (oedometric) modulus of eq. (3).
+
+    The stiffness of a layer in uniaxial strain; the modulus that the thin-layer law
+    w2 = h p/E2 (5) needs for E2.
+    """
+    nu = poisson_ratio("nu", nu)
+    return 2.0 * positive("G", G) * (1.0 - nu) / (1.0 - 2.0 * nu)
+
+
+# ------------------------------------------------------ exact references ------
+def frictionless_punch_compliance(E1, nu1, a=1.0) -> np.ndarray:
+    """delta/P = (1 - nu1^2)/(2 a E1) of a flat rigid punch on a half-space, no friction.
+
+    E1 is the half-space's Young's modulus (Boussinesq); eq. (24) of the paper.
+    """
+    E1, nu1, a = positive("E1", E1), poisson_ratio("nu1", nu1), positive("a", a)
+    return (1.0 - nu1**2) / (2.0 * a * E1)
+
+
+def bonded_punch_compliance(E1, nu1, a=1.0) -> np.ndarray:
+    """delta/P of a flat rigid punch bonded to a half-space (Mossakovskii).
+
+    P = 8 G1 a delta ln(kappa)/(kappa - 1), kappa = 3 - 4 nu1, G1 = E1/(2(1 + nu1)).
+    Relative to the frictionless punch the stiffness is larger by the factor
+    (1 - nu1) ln(3 - 4 nu1)/(1 - 2 nu1) (ln 3 at nu1 = 0, 1 as nu1 -> 1/2).
+    """
+    E1, nu1, a = positive("E1", E1), poisson_ratio("nu1", nu1), positive("a", a)
+    G1 = E1 / (2.0 * (1.0 + nu1))
+    x = 2.0 - 4.0 * nu1  # kappa - 1 > 0
+    return x / (8.0 * G1 * a * np.log1p(x))
+
+
+# ------------------------------------------------------ Boussinesq field -------
+def boussinesq_field(r, z, nu, G):
+    r"""Displacement and stress of a unit normal point force on a half-space.
+
+    The force acts at the origin, into the solid z > 0 (z measured into the solid).
+    Returns ``(u_r, u_z, s_rr, s_tt, s_zz, s_rz)`` (Johnson, Contact Mechanics, §3.2),
+    with rho = sqrt(r^2 + z^2):
+
+    u_r = [r z/rho^3 - (1 - 2 nu) r/(rho (rho + z))]/(4 pi G),
+    u_z = [z^2/rho^3 + 2 (1 - nu)/rho]/(4 pi G),
+    s_rr = [(1 - 2 nu)/(rho (rho + z)) - 3 r^2 z/rho^5]/(2 pi),
+    s_tt = -(1 - 2 nu)[1/(rho (rho + z)) - z/rho^3]/(2 pi),
+    s_zz = -3 z^3/(2 pi rho^5),  s_rz = -3 r z^2/(2 pi rho^5).
+
+    The forms 1/(rho (rho + z)) replace (1 - z/rho)/r^2, which cancels near the axis.
+    Units: per unit force; lengths as given, G the shear modulus.
+    """
+    r = np.asarray(r, dtype=float)
+    z = np.asarray(z, dtype=float)
+    rho = np.hypot(r, z)
+    q = 1.0 / (rho * (rho + z))
+    c = 1.0 / (4.0 * np.pi * G)
+    s = 1.0 / (2.0 * np.pi)
+    u_r = c * (r * z / rho**3 - (1.0 - 2.0 * nu) * r * q)
+    u_z = c * (z**2 / rho**3 + 2.0 * (1.0 - nu) / rho)
+    s_rr = s * ((1.0 - 2.0 * nu) * q - 3.0 * r**2 * z / rho**5)
+    s_tt = -s * (1.0 - 2.0 * nu) * (q - z / rho**3)
+    s_zz = -3.0 * s * z**3 / rho**5
+    s_rz = -3.0 * s * r * z**2 / rho**5
+    return u_r, u_z, s_rr, s_tt, s_zz, s_rz
+
+
+# -------------------------------------------------------------- resolution ----
+@dataclass(frozen=True)
+class Resolution:
+    """Mesh parameters, all lengths in units of a.
+
+    ``grading``: element size over distance from the binder's edge at the bond
+    (0.18 gives 3e-5 to 4e-5 relative error in the compliance, 0.35 about 4e-4).
+    ``h_min``: smallest element size, at that edge. ``n_layer``: elements across the
+    binder's thickness at least (size cap h0/n_layer in the binder). ``L``: radius of
+    the particle domain standing in for the half-space.
+    """
+
+    grading: float = 0.18
+    h_min: float = 1e-6
+    n_layer: int = 2
+    L: float = 1000.0
+
+    def __post_init__(self):
+        in_range("grading", self.grading, 0.0, 1.0, lo_open=True, hi_open=False)
+        in_range("h_min", self.h_min, 0.0, 1e-2, lo_open=True, hi_open=False)
+        in_range("L", self.L, 10.0, 1e6, hi_open=False)
+        if not (isinstance(self.n_layer, (int, np.integer)) and 1 <= self.n_layer <= 64):
+            raise ValueError(f"n_layer={self.n_layer!r} is not allowed (allowed: an integer in [1, 64])")
+
+
+def resolution_from(**resolution) -> Resolution:
+    """A :class:`Resolution` from keywords, naming any unknown key."""
+    allowed = [f.name for f in fields(Resolution)]
+    unknown = sorted(set(resolution) - set(allowed))
+    if unknown:
+        raise ValueError(f"unknown resolution key(s) {unknown} (allowed: {', '.join(allowed)})")
+    return Resolution(**resolution)
+
+
+# -------------------------------------------------------------------- mesh -----
+@dataclass
+class _Mesh:
+    mesh: object  # skfem.MeshTri2
+    material: np.ndarray  # "binder"/"particle" per element
+    boundaries: dict  # name -> facet indices
+    z_surface: float  # height of the particle's free plane (load point of the far field)
+
+
+def _build_mesh(h0: float, d: float, res: Resolution, binder: bool, particle: bool) -> _Mesh:
+    """Mesh the joint (units of a) with gmsh: quadratic triangles, graded to (1, h(1))."""
+    import gmsh
+
+    own = not gmsh.isInitialized()
+    if own:
+        gmsh.initialize(interruptible=False)
+    try:
+        gmsh.option.setNumber("General.Terminal", 0)
+        gmsh.option.setNumber("General.NumThreads", 1)
+        gmsh.model.add("bindercontact-joint")
+        geo = gmsh.model.geo
+        zs = h0 * (1.0 + d) if binder else 0.0
+        corner = geo.addPoint(1.0, zs, 0.0)
+        on_axis = geo.addPoint(0.0, h0 if binder else 0.0, 0.0)
+        curves, surfaces = {}, {}
+        if binder and d > 0:
+            # the parabola h(r) is exactly the quadratic Bezier curve with this control point
+            interface = geo.addBezier([on_axis, geo.addPoint(0.5, h0, 0.0), corner])
+        else:
+            interface = geo.addLine(on_axis, corner)
+        curves["interface"] = interface
+        if binder:
+            base0, base1 = geo.addPoint(0.0, 0.0, 0.0), geo.addPoint(1.0, 0.0, 0.0)
+            curves["base"] = geo.addLine(base0, base1)
+            curves["edge"] = geo.addLine(base1, corner)
+            curves["axis_binder"] = geo.addLine(on_axis, base0)
+            loop = geo.addCurveLoop([curves["base"], curves["edge"], -interface, curves["axis_binder"]])
+            surfaces["binder"] = geo.addPlaneSurface([loop])
+        if particle:
+            far = geo.addPoint(res.L, zs, 0.0)
+            top = geo.addPoint(0.0, zs + res.L, 0.0)
+            centre = on_axis if not binder else geo.addPoint(0.0, zs, 0.0)
+            curves["free"] = geo.addLine(corner, far)
+            curves["arc"] = geo.addCircleArc(far, centre, top)
+            curves["axis_particle"] = geo.addLine(top, on_axis)
+            loop = geo.addCurveLoop([interface, curves["free"], curves["arc"], curves["axis_particle"]])
+            surfaces["particle"] = geo.addPlaneSurface([loop])
+        geo.synchronize()
+
+        field = gmsh.model.mesh.field
+        graded = field.add("MathEval")
+        h_min, grading, zs_ = (f"{float(v):.17g}" for v in (res.h_min, res.grading, zs))
+        field.setString(graded, "F", f"Max({h_min}, {grading}*Sqrt((x-1)^2+(y-{zs_})^2))")
+        size_fields = [graded]
+        if binder:
+            layer = field.add("Constant")
+            field.setNumber(layer, "VIn", float(h0 / res.n_layer))
+            field.setNumber(layer, "VOut", 1e22)
+            field.setNumbers(layer, "SurfacesList", [surfaces["binder"]])
+            size_fields.append(layer)
+        smallest = field.add("Min")
+        field.setNumbers(smallest, "FieldsList", size_fields)
+        field.setAsBackgroundMesh(smallest)
+        for option in ("MeshSizeExtendFromBoundary", "MeshSizeFromPoints", "MeshSizeFromCurvature"):
+            gmsh.option.setNumber(f"Mesh.{option}", 0)
+        gmsh.option.setNumber("Mesh.Algorithm", 6)
+        gmsh.model.mesh.generate(2)
+        gmsh.model.mesh.setOrder(2)
+
+        tags, xyz, _ = gmsh.model.mesh.getNodes()
+        index = np.empty(int(tags.max()) + 1, dtype=np.int64)
+        index[tags.astype(np.int64)] = np.arange(len(tags))
+        points = xyz.reshape(-1, 3)[:, :2].T.copy()
+        triangles, material = [], []
+        for name, surface in surfaces.items():
+            _, _, nodes = gmsh.model.mesh.getElements(2, surface)
+            t = index[nodes[0].astype(np.int64)].reshape(-1, 6).T
+            triangles.append(t)
+            material.append(np.full(t.shape[1], name))
+        lines = {}
+        for name, curve in curves.items():
+            _, _, nodes = gmsh.model.mesh.getElements(1, curve)
+            lines[name] = index[nodes[0].astype(np.int64)].reshape(-1, 3).T[:2]
+        gmsh.model.remove()
+    finally:
+        if own:
+            gmsh.finalize()
+    return _assemble_mesh(points, np.hstack(triangles), np.concatenate(material), lines, zs)
+
+
+def _assemble_mesh(points, t, material, lines, zs) -> _Mesh:
+    """skfem MeshTri2 from gmsh's 6-node triangles; boundaries from gmsh's curves."""
+    from skfem import MeshTri2
+
+    x0, x1, x2 = points[:, t[0]], points[:, t[1]], points[:, t[2]]
+    clockwise = (x1[0] - x0[0]) * (x2[1] - x0[1]) - (x1[1] - x0[1]) * (x2[0] - x0[0]) < 0
+    t[:, clockwise] = t[[1, 0, 2, 3, 5, 4]][:, clockwise]  # swap vertices 0, 1 and edge nodes
+    vertices = np.unique(t[:3])  # skfem numbers the vertices in this order
+    renumber = np.full(points.shape[1], -1, dtype=np.int64)
+    renumber[vertices] = np.arange(len(vertices))
+    mesh = MeshTri2(points, t)
+    n = np.int64(len(vertices))
+    facets = mesh.facets.astype(np.int64)
+    keys = np.minimum(facets[0], facets[1]) * n + np.maximum(facets[0], facets[1])
+    order = np.argsort(keys)
+    boundaries = {}
+    for name, ends in lines.items():
+        a, b = renumber[ends[0]], renumber[ends[1]]
+        k = np.minimum(a, b) * n + np.maximum(a, b)
+        pos = np.searchsorted(keys[order], k)
+        if not np.array_equal(keys[order][pos], k):
+            raise RuntimeError(f"gmsh curve {name!r} does not match the mesh's facets")
+        boundaries[name] = order[pos]
+    return _Mesh(mesh, material, boundaries, zs)
+
+
+# ------------------------------------------------------------- elasticity -----
+def _elasticity_forms():
+    """The two parts of axisymmetric elasticity, K = sum over materials of 2G S + lam B.
+
+    S: 2 pi ∫ (eps_rr^2 + eps_zz^2 + eps_tt^2 + gamma_rz^2/2) r dr dz (shear part, per 2G);
+    B: 2 pi ∫ tr(eps)^2 r dr dz (volumetric part, per lambda); eps_tt = u_r/r.
+    """
+    from skfem import BilinearForm
+
+    def strains(q, r):  # eps_rr, eps_zz, eps_tt, gamma_rz
+        return q.grad[0, 0], q.grad[1, 1], q[0] / r, q.grad[0, 1] + q.grad[1, 0]
+
+    @BilinearForm
+    def shear(u, v, w):
+        e, f = strains(u, w.x[0]), strains(v, w.x[0])
+        return 2.0 * np.pi * w.x[0] * (e[0] * f[0] + e[1] * f[1] + e[2] * f[2] + 0.5 * e[3] * f[3])
+
+    @BilinearForm
+    def volumetric(u, v, w):
+        e, f = strains(u, w.x[0]), strains(v, w.x[0])
+        return 2.0 * np.pi * w.x[0] * (e[0] + e[1] + e[2]) * (f[0] + f[1] + f[2])
+
+    return shear, volumetric
+
+
+@dataclass
+class _System:
+    """A meshed geometry with its material-independent stiffness parts (units of a)."""
+
+    mesh: _Mesh
+    element: object
+    basis: object
+    parts: dict  # material -> (S, B)
+
+
+def clear_cache() -> None:
+    """Forget the cached meshes and stiffness parts (for instance, to time a cold solve)."""
+    _system.cache_clear()
+
+
+@lru_cache(maxsize=8)
+def _system(h0: float, d: float, res: Resolution, binder: bool, particle: bool) -> _System:
+    """Mesh and stiffness parts of one geometry; moduli enter later as scalar factors."""
+    from skfem import Basis, ElementTriP2, ElementVector, asm
+
+    mesh = _build_mesh(h0, d, res, binder, particle)
+    element = ElementVector(ElementTriP2())
+    basis = Basis(mesh.mesh, element, intorder=4)
+    shear, volumetric = _elasticity_forms()
+    parts = {}
+    for name in np.unique(mesh.material):
+        sub = Basis(mesh.mesh, element, intorder=4, elements=np.nonzero(mesh.material == name)[0])
+        parts[str(name)] = (asm(shear, sub).tocsr(), asm(volumetric, sub).tocsr())
+    return _System(mesh, element, basis, parts)
+
+
+def _far_field(mesh: _Mesh, element, nu1: float):
+    """Load vector of the Boussinesq traction (unit force) on the arc, its quadrature force
+    P_h and ∫ t_B . u_B dA for G1 = 1 (u_B scales as 1/G1)."""
+    from skfem import FacetBasis, Functional, LinearForm, asm
+
+    fb = FacetBasis(mesh.mesh, element, facets=mesh.boundaries["arc"], intorder=6)
+
+    def traction_and_field(w):
+        r, z = w.x[0], w.x[1] - mesh.z_surface
+        u_r, u_z, s_rr, _, s_zz, s_rz = boussinesq_field(r, z, nu1, 1.0)
+        n_r, n_z = w.n[0], w.n[1]
+        return (s_rr * n_r + s_rz * n_z, s_rz * n_r + s_zz * n_z), (u_r, u_z)
+
+    @LinearForm
+    def load(v, w):
+        (t_r, t_z), _ = traction_and_field(w)
+        return 2.0 * np.pi * w.x[0] * (t_r * v[0] + t_z * v[1])
+
+    @Functional
+    def force(w):
+        (_, t_z), _ = traction_and_field(w)
+        return -2.0 * np.pi * w.x[0] * t_z
+
+    @Functional
+    def work(w):
+        (t_r, t_z), (u_r, u_z) = traction_and_field(w)
+        return 2.0 * np.pi * w.x[0] * (t_r * u_r + t_z * u_z)
+
+    return asm(load, fb), float(asm(force, fb)), float(asm(work, fb))
+
+
+@dataclass
+class FEMSolution:
+    """A solved joint: the compliance, the fields and diagnostics.
+
+    ``compliance`` delta/P (units of 1/(length * modulus) of the inputs);
+    ``approach`` delta and ``force`` P (the solve runs at unit far-field force, or at
+    unit approach for a rigid particle, in units of a and of ``modulus_unit``);
+    ``points`` (2, N) node coordinates (r, z)/a and ``displacement`` (2, N) the
+    displacement (u_r, u_z) there, in units of a for that force; ``material`` per
+    element; ``force_balance`` P_h - 1, the quadrature error of the far-field force.
+    """
+
+    compliance: float
+    approach: float
+    force: float
+    force_balance: float
+    ndof: int
+    nelements: int
+    points: np.ndarray
+    displacement: np.ndarray
+    material: np.ndarray
+    mesh: object
+    basis: object
+    u: np.ndarray
+    resolution: Resolution
+    modulus_unit: float
+
+
+def _solve(system: _System, moduli: dict, nu1: float, res: Resolution, mode: str) -> FEMSolution:
+    """Solve in units of a; ``moduli``: material -> (G, nu). mode: joint | rigid | frictionless | bonded."""
+    K = sum(2.0 * G * S + (2.0 * G * nu / (1.0 - 2.0 * nu)) * B
+            for name, (S, B) in system.parts.items() for G, nu in [moduli[name]])
+    basis, b = system.basis, system.mesh.boundaries
+    n = K.shape[0]
+    x = np.zeros(n)
+
+    def dofs(names, component):
+        facets = np.concatenate([b[k] for k in names if k in b])
+        return basis.get_dofs(facets).all(component)
+
+    fixed = [dofs(["axis_binder", "axis_particle"], "u^1")]
+    if mode in ("joint", "rigid"):
+        fixed.append(dofs(["base"], "u^2"))
+    if mode == "rigid":
+        top = dofs(["interface"], "u^2")
+        fixed += [dofs(["interface"], "u^1"), top]
+        x[top] = -1.0  # unit approach
+    if mode in ("frictionless", "bonded"):
+        fixed.append(dofs(["interface"], "u^2"))
+        if mode == "bonded":
+            fixed.append(dofs(["interface"], "u^1"))
+    fixed = np.unique(np.concatenate(fixed))
+    free = np.setdiff1d(np.arange(n), fixed)
+    f = np.zeros(n)
+    if mode != "rigid":
+        G1 = moduli["particle"][0]
+        f, P, work_B = _far_field(system.mesh, system.element, nu1)
+        work_B /= G1
+    rhs = f[free] - K[free][:, fixed] @ x[fixed]
+    # K is symmetric positive definite: symmetric mode, minimum-degree ordering on K + K^T
+    # and no pivoting make SuperLU about three times faster than its general default
+    lu = spl.splu(K[free][:, free].tocsc(), permc_spec="MMD_AT_PLUS_A", diag_pivot_thresh=0.0,
+                  options={"SymmetricMode": True})
+    x[free] = lu.solve(rhs)
+    if mode == "rigid":
+        P = float(x @ (K @ x))
+        delta, balance = 1.0, 0.0
+    else:
+        delta = (float(f @ x) - work_B) / P
+        balance = P - 1.0
+    i_r, i_z = basis.split_indices()
+    mesh = system.mesh
+    return FEMSolution(
+        compliance=delta / P, approach=delta, force=P, force_balance=balance, ndof=n,
+        nelements=mesh.mesh.t.shape[1], points=basis.doflocs[:, i_r], displacement=np.vstack([x[i_r], x[i_z]]),
+        material=mesh.material, mesh=mesh.mesh, basis=basis, u=x, resolution=res, modulus_unit=1.0,
+    )
+
+
+def _particle_modulus(E1) -> np.ndarray:
+    """E1 > 0, or +inf for a rigid particle."""
+    x = np.asarray(E1, dtype=float)
+    if np.isposinf(x).any():
+        positive("E1", np.where(np.isposinf(x), 1.0, x))
+        return x
+    return positive("E1", x)
+
+
+def solve(E1, nu1, G2, nu2, h0, d, a=1.0, **resolution) -> FEMSolution:
+    """Solve one joint by FEM; see the module docstring for the model.
+
+    E1: particle Young's modulus (``np.inf``: rigid particle); nu1: its Poisson ratio;
+    G2, nu2: binder shear modulus and Poisson ratio; h0: binder thickness on the axis
+    (half the gap between the particles); d: shape parameter of eq. (1); a: bond
+    radius. Scalars only (see :func:`normal_compliance` for arrays). The returned
+    compliance is delta/P in the units of the inputs; fields are in units of a and G2.
+    """
+    E1 = float(_particle_modulus(E1))
+    nu1, nu2 = float(poisson_ratio("nu1", nu1)), float(poisson_ratio("nu2", nu2))
+    G2, h0, a = float(positive("G2", G2)), float(positive("h0", h0)), float(positive("a", a))
+    d = float(shape_parameter(d))
+    res = resolution_from(**resolution)
+    rigid = bool(np.isposinf(E1))
+    system = _system(h0 / a, d, res, True, not rigid)
+    moduli = {"binder": (1.0, nu2)}
+    if not rigid:
+        moduli["particle"] = (E1 / (2.0 * (1.0 + nu1)) / G2, nu1)
+    sol = _solve(system, moduli, nu1, res, "rigid" if rigid else "joint")
+    return replace(sol, compliance=sol.compliance / (a * G2), modulus_unit=G2)
+
+
+def solve_punch(E1, nu1, a=1.0, interface="frictionless", **resolution) -> FEMSolution:
+    """FEM of a flat rigid punch of radius a on the particle alone (no binder).
+
+    ``interface``: ``"frictionless"`` (no shear under the punch; exact compliance
+    (1 - nu1^2)/(2 a E1)) or ``"bonded"`` (no slip; Mossakovskii). Fields in units of
+    a and G1.
+    """
+    E1, nu1, a = float(positive("E1", E1)), float(poisson_ratio("nu1", nu1)), float(positive("a", a))
+    choice("interface", interface, INTERFACES)
+    res = resolution_from(**resolution)
+    sol = _solve(_system(1.0, 0.0, res, False, True), {"particle": (1.0, nu1)}, nu1, res, interface)
+    G1 = E1 / (2.0 * (1.0 + nu1))
+    return replace(sol, compliance=sol.compliance / (a * G1), modulus_unit=G1)
+
+
+# ---------------------------------------------------------- public results ----
+def normal_compliance(E1, nu1, G2, nu2, h0, d, a=1.0, **resolution) -> np.ndarray:
+    """Normal compliance C = delta/P of the joint by FEM (paper's convention, delta to z = 0).
+
+    Arguments broadcast against each other (one FEM solve per element). E1: particle
+    Young's modulus (``np.inf`` for a rigid particle); G2, nu2: binder shear modulus
+    and Poisson ratio, so that no modulus is ambiguous; h0, d, a: eq. (1). Units:
+    1/(length * modulus) of the inputs. ``resolution``: keywords of
+    :class:`Resolution`; the default gives ~3e-5 relative error (see
+    :func:`normal_compliance_with_error` for an estimate per point).
+    """
+    arrays = _broadcast_joint(E1, nu1, G2, nu2, h0, d, a)
+    args = [x.ravel() for x in arrays]
+    res = resolution_from(**resolution)
+    out = np.empty(args[0].size)
+    for i in np.lexsort((args[5], args[4] / args[6])):  # one geometry after another: its mesh is reused
+        out[i] = solve(*(x[i] for x in args), **_as_kwargs(res)).compliance
+    return out.reshape(arrays[0].shape)
+
+
+def normal_compliance_with_error(E1, nu1, G2, nu2, h0, d, a=1.0, **resolution):
+    """(C, error): C at the given resolution and |C - C_coarse|, C_coarse at grading * sqrt(2).
+
+    The error estimate bounds the error of C when each refinement by sqrt(2) in
+    grading at least halves it; the measured factor is about 3 (the adequacy stage's
+    convergence study), so the estimate exceeds the error about twofold.
+    """
+    res = resolution_from(**resolution)
+    coarse = replace(res, grading=min(1.0, res.grading * np.sqrt(2.0)))
+    C = normal_compliance(E1, nu1, G2, nu2, h0, d, a, **_as_kwargs(res))
+    C_coarse = normal_compliance(E1, nu1, G2, nu2, h0, d, a, **_as_kwargs(coarse))
+    return C, np.abs(C - C_coarse)
+
+
+def punch_compliance(E1, nu1, a=1.0, interface="frictionless", **resolution) -> np.ndarray:
+    """delta/P of a flat rigid punch on the particle by FEM (broadcasts E1, nu1, a)."""
+    E1, nu1, a = broadcast(E1=as_float_array("E1", E1), nu1=as_float_array("nu1", nu1), a=as_float_array("a", a))
+    res = resolution_from(**resolution)
+    out = np.array([
+        solve_punch(e, n, r, interface, **_as_kwargs(res)).compliance
+        for e, n, r in zip(E1.ravel(), nu1.ravel(), a.ravel())
+    ])
+    return out.reshape(E1.shape)
+
+
+def punch_compliance_with_error(E1, nu1, a=1.0, interface="frictionless", **resolution):
+    """(C, error) for the rigid punch, as :func:`normal_compliance_with_error`."""
+    res = resolution_from(**resolution)
+    coarse = replace(res, grading=min(1.0, res.grading * np.sqrt(2.0)))
+    C = punch_compliance(E1, nu1, a, interface, **_as_kwargs(res))
+    return C, np.abs(C - punch_compliance(E1, nu1, a, interface, **_as_kwargs(coarse)))
+
+
+def _as_kwargs(res: Resolution) -> dict:
+    return {f.name: getattr(res, f.name) for f in fields(Resolution)}
+
+
+def _broadcast_joint(E1, nu1, G2, nu2, h0, d, a):
+    return broadcast(
+        E1=np.asarray(_particle_modulus(E1), dtype=float), nu1=poisson_ratio("nu1", nu1),
+        G2=positive("G2", G2), nu2=poisson_ratio("nu2", nu2), h0=positive("h0", h0),
+        d=shape_parameter(d), a=positive("a", a),
+    )

@@ -1,0 +1,605 @@
+r"""Normal compliance of the particle–binder system: solvers of eqs. (7) and (9).
+
+The equation
+------------
+Eq. (7) with the binder law (5) and Boussinesq's half space (6),
+
+.. math:: \delta_z = \frac{h(r)\,p(r)}{E_2} + \frac{1-\nu_1^2}{\pi E_1}
+          \int_0^a p(\rho)\,\rho\,\frac{I(k)}{\sqrt{r^2+\rho^2}}\,d\rho,
+          \qquad h(r) = h_0\Big(1 + d\frac{r^2}{a^2}\Big),
+
+and the resultant (9), :math:`P_z = 2\pi\int_0^a p\,r\,dr`, define the compliance
+:math:`C = \delta_z/P_z`. ``E1`` is the particle's Young's modulus, ``E2`` the
+binder's constrained modulus, ``delta_z`` the approach of one particle's centroid
+to the mid-plane (see :mod:`bindercontact.closed_form`).
+
+Dimensionless form. With ``r = a x``, ``rho = a y`` and
+:math:`p = \delta_z\,\pi E_1/((1-\nu_1^2) a)\; q(x)`, eq. (7) becomes
+
+.. math:: \varepsilon\,(1 + d x^2)\,q(x) + \int_0^1 q(y)\,y\,G(x, y)\,dy = 1,
+          \qquad G(x, y) = \frac{4K(m)}{x+y},\quad m = \frac{4xy}{(x+y)^2},
+
+with the single physical parameter :math:`\varepsilon = \pi h_0 E_1/((1-\nu_1^2) a E_2)`
+(:func:`binder_parameter`; it is also the width, in units of ``a``, of the edge
+boundary layer), and
+
+.. math:: C = \frac{1-\nu_1^2}{2\pi^2 a E_1\,Q}, \qquad Q = \int_0^1 q(x)\,x\,dx .
+
+Limits: ``eps -> 0`` (rigid binder) gives the punch, ``q = (1 - x^2)^(-1/2)/pi^2``,
+``Q = 1/pi^2`` and ``C = C2z`` (24); ``eps -> inf`` (rigid particle) gives
+``q = 1/(eps h)`` and ``C = C1z`` (20).
+
+The operator matrix depends on no physical parameter: ``E1, E2, nu1, h0, d`` enter
+only through the scalar ``eps`` and the diagonal ``1 + d x^2``. It is assembled
+once per resolution and cached, so a sweep costs one dense solve per point.
+
+Methods
+-------
+``"accurate"``
+    Nyström discretization in the edge variable ``s = sqrt(1 - x)`` on panels
+    graded geometrically toward the rim (:func:`~bindercontact.quadrature.sqrt_edge_panels`),
+    with the unknown ``psi(s) = s q`` interpolated by polynomials on each panel's
+    Gauss nodes. This basis contains both the punch density (exactly singular,
+    ``psi`` analytic) and every bounded density, so the rigid-binder limit is
+    resolved without a boundary-layer mesh. The log-singular kernel is integrated
+    against each basis function by product integration (:func:`~bindercontact.quadrature.log_graded_rule`)
+    whenever the target lies within one panel length of the panel; farther pairs
+    use the panel's own Gauss rule. The kernel is the exact ``4K(m)/(x+y)`` with
+    ``1 - m`` formed from the exact difference ``x - y = (s_y - s_x)(s_y + s_x)``.
+    The result is verified against a second, finer resolution; the relative
+    difference is the error estimate. If it exceeds ``rtol`` a
+    :class:`ToleranceWarning` is issued and the result flagged (``strict=True``
+    raises instead). Defaults: 10 levels of order 10 (110 unknowns), checked
+    at 14/14 (210 unknowns). Accuracy (``tests/test_normal.py``): the operator
+    maps p = 1 to 4 E(x) and the punch density to pi^2 to roundoff; C agrees to
+    1e-12 with a reference of different panels and order over E1/E2 in
+    [1e-4, 1e4], d in [0, 0.9], h0/a in [0.01, 1], nu1 in [0, 0.5); an
+    independent Nyström discretization with adaptive quadrature agrees to 1e-11;
+    the interpolated solution satisfies (7) at off-node points to 1e-13.
+``"paper"``
+    Appendix A as published, in its evident intent: the approximate kernel I_a of
+    (A4) (:func:`~bindercontact.kernels.ring_integral_approx`, intended J1), ``p``
+    piecewise linear on ``N`` uniform intervals (hat functions), a ``2M``-point
+    Gauss rule per interval, collocation at the ``N + 1`` nodes (A7)–(A11). The
+    kernel's log singularity at a node is left to the Gauss rule, as in the paper.
+    ``pz_rule`` chooses (A12): ``"exact"`` (default) integrates the piecewise-linear
+    ``p`` times ``r`` exactly — the same assumption about ``p`` the system was built
+    on; ``"trapezoid"`` the trapezoid rule; ``"literal"`` the printed weights
+    ``4 pi Delta`` on every node, without the half weight at ``r = a``.
+``"paper-exact-kernel"``
+    The same discretization with the exact ``I(k)``.
+
+Units: inputs in any consistent set; ``C`` in length/force.
+"""
+
+from __future__ import annotations
+
+import time
+import warnings
+from dataclasses import dataclass
+from functools import lru_cache
+
+import numpy as np
+import scipy.linalg as sla
+from scipy.integrate import IntegrationWarning, quad
+from scipy.special import ellipkm1
+
+from ._checks import broadcast, choice, in_range, poisson_ratio, positive, shape_parameter
+from .gauss import gauss_legendre
+from .kernels import ring_integral_approx, ring_kernel
+from .quadrature import barycentric_weights, lagrange_matrix, log_graded_rule, sqrt_edge_panels
+
+METHODS = ("accurate", "paper", "paper-exact-kernel")
+PZ_RULES = ("exact", "trapezoid", "literal")
+PAPER_KERNELS = ("approx", "exact")
+
+#: Default relative tolerance of the accurate method.
+DEFAULT_RTOL = 1e-10
+
+#: Default resolution of the accurate method and of its check resolution.
+ACCURATE_DEFAULT = {"levels": 10, "order": 10, "grading": 0.5, "coarse": 1}
+ACCURATE_CHECK_STEP = {"levels": 4, "order": 4}
+
+#: Default resolution of the paper's scheme (the paper does not state its N, M).
+PAPER_DEFAULT = {"N": 40, "M": 4, "pz_rule": "exact"}
+
+#: Product integration is used when the target lies within NEAR_FACTOR panel lengths.
+NEAR_FACTOR = 1.0
+
+
+class ToleranceWarning(UserWarning):
+    """The accurate solver's error estimate exceeds the requested tolerance."""
+
+
+class ToleranceError(RuntimeError):
+    """Raised instead of :class:`ToleranceWarning` when ``strict=True``."""
+
+
+# ---------------------------------------------------------------- inputs -------
+def binder_parameter(E1, nu1, E2, h0, a=1.0) -> np.ndarray:
+    """eps = pi h0 E1/((1 - nu1^2) a E2): the one parameter of the dimensionless eq. (7).
+
+    It equals (pi^2 X/2) C1z/C2z, the ratio of binder to particle compliance up to
+    the shape factor, and is the width (in units of ``a``) of the boundary layer at
+    the rim through which p passes from the binder-controlled value to the punch
+    singularity. Dimensionless.
+    """
+    E1, E2, h0, a = positive("E1", E1), positive("E2", E2), positive("h0", h0), positive("a", a)
+    nu1 = poisson_ratio("nu1", nu1)
+    return np.pi * h0 * E1 / ((1.0 - nu1**2) * a * E2)
+
+
+def _inputs(E1, nu1, E2, h0, d, a):
+    E1, E2, h0, a = positive("E1", E1), positive("E2", E2), positive("h0", h0), positive("a", a)
+    nu1, d = poisson_ratio("nu1", nu1), shape_parameter(d)
+    return broadcast(E1=E1, nu1=nu1, E2=E2, h0=h0, d=d, a=a)
+
+
+# ------------------------------------------------------------- operators -------
+@dataclass(frozen=True, eq=False)
+class DiscreteOperator:
+    r"""The dimensionless integral operator of eq. (7) on the unit disk, discretized.
+
+    ``(matrix @ q)_i ≈ ∫_0^1 q(y) y G(x_i, y) dy`` for a density given by its nodal
+    values ``q`` in the method's basis, and ``moment @ q ≈ ∫_0^1 q(x) x dx``
+    (the resultant (9) in units of ``2 pi a^2`` times the pressure scale).
+
+    ``x``: collocation nodes r/a, in panel order (descending in x for the
+    ``"sqrt-edge"`` basis, whose panels run along s = sqrt(1 - x)); ``coordinate``:
+    the same nodes in the basis variable (s or x), exact; ``edges``: panel edges in
+    that variable; ``basis``: ``"sqrt-edge"`` (s q polynomial in s on each panel),
+    ``"lagrange"`` (q polynomial in x), ``"hat"`` (piecewise linear in x).
+    """
+
+    method: str
+    resolution: dict
+    x: np.ndarray
+    matrix: np.ndarray
+    moment: np.ndarray
+    basis: str
+    coordinate: np.ndarray
+    edges: np.ndarray
+    assembly_time: float
+
+    @property
+    def size(self) -> int:
+        return self.x.size
+
+    def interpolate(self, values, x, one_minus_x=None) -> np.ndarray:
+        """The density with nodal ``values`` at points ``x`` (r/a in [0, 1)), in the basis.
+
+        For the ``"sqrt-edge"`` basis pass ``one_minus_x`` when 1 - x is known more
+        accurately than from ``x`` (near the rim the edge variable sqrt(1 - x) has
+        relative error ~1e-16/(1 - x) otherwise).
+        """
+        x = np.asarray(x, dtype=float)
+        values = np.asarray(values, dtype=float)
+        if self.basis == "hat":
+            return np.interp(x, self.coordinate, values)
+        if self.basis == "sqrt-edge":
+            var = np.sqrt(1.0 - x if one_minus_x is None else np.asarray(one_minus_x, dtype=float))
+        else:
+            var = x
+        order = self.size // (self.edges.size - 1)
+        panel = np.clip(np.searchsorted(self.edges, var, side="right") - 1, 0, self.edges.size - 2)
+        lo, hi = self.edges[panel], self.edges[panel + 1]
+        basis = lagrange_matrix(order, (var - lo) / (hi - lo))
+        nodal = values.reshape(-1, order)
+        if self.basis == "sqrt-edge":
+            psi = (self.coordinate * values).reshape(-1, order)
+            return np.einsum("...j,...j->...", basis, psi[panel]) / var
+        return np.einsum("...j,...j->...", basis, nodal[panel])
+
+
+def _frozen_operator(method, resolution, x, matrix, moment, basis, coordinate, edges, t0):
+    for arr in (x, matrix, moment, coordinate, edges):
+        arr.flags.writeable = False
+    return DiscreteOperator(
+        method, dict(resolution), x, matrix, moment, basis, coordinate, edges, time.perf_counter() - t0
+    )
+
+
+def _sqrt_nodes(levels, order, grading, coarse):
+    """Panels in s, Gauss nodes in s and their weights."""
+    edges = sqrt_edge_panels(levels, grading, coarse)
+    u, w = gauss_legendre(order)
+    lo, length = edges[:-1], np.diff(edges)
+    s = (lo[:, None] + length[:, None] * u[None, :]).ravel()
+    ws = (length[:, None] * w[None, :]).ravel()
+    return edges, s, ws
+
+
+def _x_of_s(s):
+    """x = 1 - s^2, formed as (1 - s)(1 + s) so that it is accurate near x = 0."""
+    return (1.0 - s) * (1.0 + s)
+
+
+@lru_cache(maxsize=16)
+def accurate_operator(levels: int = 10, order: int = 10, grading: float = 0.5, coarse: int = 1):
+    r"""The accurate method's operator (product-integrated Nyström in s = sqrt(1 - x)).
+
+    Basis: on each panel of :func:`sqrt_edge_panels`, ``q(y) = sum_j q_j
+    l_j(s) s_j/s`` with ``l_j`` the Lagrange polynomials on the panel's
+    ``order`` Gauss nodes ``s_j`` (so ``s q`` is a polynomial in s). With
+    ``dy = 2 s ds`` the matrix is
+
+    .. math:: W_{ij} = 2 s_j \int_{\text{panel}(j)} G(x_i, y(s))\, y(s)\, l_j(s)\, ds,
+
+    computed with the panel's Gauss rule when ``x_i`` is farther than one panel
+    length (in s) from the panel, and by the composite rule
+    :func:`log_graded_rule`, split at and graded toward the target, otherwise.
+    The moment weights are ``2 s_j w_j x_j`` (exact for the basis). Units: none.
+    """
+    t0 = time.perf_counter()
+    edges, s, ws = _sqrt_nodes(levels, order, grading, coarse)
+    x = _x_of_s(s)
+    # far field: the panel's own Gauss rule
+    diff = (s[None, :] - s[:, None]) * (s[None, :] + s[:, None])
+    W = ring_kernel(x[:, None], x[None, :], diff=diff) * (2.0 * s * ws * x)[None, :]
+    u, wu = log_graded_rule()
+    for p in range(edges.size - 1):
+        alpha, beta = edges[p], edges[p + 1]
+        length = beta - alpha
+        cols = slice(p * order, (p + 1) * order)
+        dist = np.maximum(alpha - s, s - beta)
+        near = np.flatnonzero(dist < NEAR_FACTOR * length)
+        si = s[near][:, None, None]
+        c = np.clip(si, alpha, beta)
+        # two pieces per target: [alpha, c] graded toward c, and [c, beta] graded toward c
+        piece_len = np.concatenate([c - alpha, beta - c], axis=1)  # (T, 2, 1)
+        sign = np.array([-1.0, 1.0])[None, :, None]
+        offset = (c - si) + sign * piece_len * u[None, None, :]  # sigma - s_i, (T, 2, P)
+        sigma = si + offset
+        weight = piece_len * wu[None, None, :]
+        y = _x_of_s(sigma)
+        g = ring_kernel(x[near][:, None, None], y, diff=offset * (sigma + si)) * y * weight
+        basis = lagrange_matrix(order, (sigma - alpha) / length)  # (T, 2, P, order)
+        block = np.einsum("tkp,tkpj->tj", g, basis)
+        W[near, cols] = block * (2.0 * s[cols])[None, :]
+    moment = 2.0 * s * ws * x
+    res = {"levels": levels, "order": order, "grading": grading, "coarse": coarse}
+    return _frozen_operator("accurate", res, x, W, moment, "sqrt-edge", s, edges, t0)
+
+
+def appendix_a_matrix(N: int, M: int, kernel: str = "approx", rho_factor: bool = True, delta_scale: float = 1.0):
+    r"""The integral part of (A9), dimensionless (a = 1), with hat-function weights.
+
+    .. math:: L_{ij} = \Delta \sum_{\text{intervals } l \ni j}\sum_{m=1}^{2M}
+              \eta_m\, G(x_i, \rho_{lm})\,\rho_{lm}\,\phi_j(\rho_{lm}),
+              \qquad \rho_{lm} = \bar\rho_l + \Delta\,\xi_m,
+
+    nodes ``x_i = i/N`` (i = 0..N, (A10)), ``Delta = 1/(2N)`` the half interval,
+    ``phi_j`` the hat function of node j, ``G = I(k)/sqrt(x^2 + rho^2)`` with the
+    exact ``I`` (``kernel="exact"``) or ``I_a`` of (A4) (``"approx"``) and
+    ``1 - k = (x - rho)^2/(x^2 + rho^2)`` from the exact difference. Two switches
+    reproduce printed forms for the errata: ``rho_factor=False`` drops ``rho`` (as
+    (A9) prints it); ``delta_scale = 1/a`` uses (A10)'s ``Delta = 1/(2N)`` literally
+    for a contact radius ``a`` (Gauss points and weight shrink by ``1/a`` in units
+    of a). Shape (N+1, N+1).
+    """
+    choice("kernel", kernel, PAPER_KERNELS)
+    xi, eta = np.polynomial.legendre.leggauss(2 * M)
+    xi = delta_scale * xi
+    i = np.arange(N + 1)
+    j = np.arange(N)
+    rho = ((j[:, None] + 0.5) + 0.5 * xi[None, :]) / N
+    diff = ((i[:, None, None] - j[None, :, None]) - 0.5 - 0.5 * xi[None, None, :]) / N
+    xr = (i / N)[:, None, None]
+    if kernel == "exact":
+        G = ring_kernel(xr, rho[None], diff=diff)
+    else:
+        r2 = xr**2 + rho[None] ** 2
+        G = ring_integral_approx(2.0 * xr * rho[None] / r2, one_minus_k=diff**2 / r2) / np.sqrt(r2)
+    base = G * (delta_scale * 0.5 / N * eta * (rho if rho_factor else 1.0))[None]  # (N+1, N, 2M)
+    L = np.zeros((N + 1, N + 1))
+    L[:, :-1] += np.einsum("ijm,m->ij", base, 0.5 * (1.0 - xi))
+    L[:, 1:] += np.einsum("ijm,m->ij", base, 0.5 * (1.0 + xi))
+    return L
+
+
+def hat_moments(N: int, pz_rule: str = "exact") -> np.ndarray:
+    r"""Weights ``omega`` with ``∫_0^1 q x dx ≈ omega @ q`` for nodal values at x_i = i/N.
+
+    ``"exact"``: the integral of the piecewise-linear interpolant times x,
+    ``omega_i = x_i/N`` inside, ``1/(6N^2)`` at x = 0, ``1/(2N) - 1/(6N^2)`` at x = 1.
+    ``"trapezoid"``: ``x_i/N`` with half weight at x = 1. ``"literal"``: (A12) as
+    printed, ``4 pi Delta r_i`` -> ``x_i/N`` at every node (Delta = a/(2N)).
+    """
+    choice("pz_rule", pz_rule, PZ_RULES)
+    x = np.arange(N + 1) / N
+    w = x / N
+    if pz_rule == "exact":
+        w[0] = 1.0 / (6.0 * N**2)
+        w[-1] = 0.5 / N - 1.0 / (6.0 * N**2)
+    elif pz_rule == "trapezoid":
+        w[-1] = 0.5 / N
+    return w
+
+
+@lru_cache(maxsize=32)
+def paper_operator(N: int = 40, M: int = 4, kernel: str = "approx", pz_rule: str = "exact"):
+    """Appendix A's operator in its evident intent: :func:`appendix_a_matrix` and (A12).
+
+    The printed (A9) omits ``rho`` and the hat weights ``phi_j``, and (A10) gives
+    ``Delta = 1/(2N)`` for ``a/(2N)``; see the stage-4 claims. Moments by
+    :func:`hat_moments` with ``pz_rule``.
+    """
+    if N < 1 or M < 1:
+        raise ValueError(f"N={N!r}, M={M!r} (allowed: integers >= 1)")
+    t0 = time.perf_counter()
+    x = np.arange(N + 1) / N
+    L = appendix_a_matrix(N, M, kernel)
+    method = "paper" if kernel == "approx" else "paper-exact-kernel"
+    res = {"N": N, "M": M, "pz_rule": pz_rule}
+    return _frozen_operator(method, res, x, L, hat_moments(N, pz_rule), "hat", x.copy(), x.copy(), t0)
+
+
+@lru_cache(maxsize=8)
+def nystrom_quad_operator(levels: int = 12, order: int = 12, grading: float = 0.5, epsabs: float = 1e-14):
+    r"""A generic reference discretization, for benchmarks: Nyström with quad near weights.
+
+    Gauss–Legendre panels in x graded geometrically toward x = 1 (edges ``0``,
+    ``1 - grading^k``, ``1``), polynomial basis in x, product weights
+    ``∫ G(x_i, y) y l_j(y) dy`` by :func:`scipy.integrate.quad` (one call per
+    basis function and side of the target) for targets within one panel length,
+    the Gauss rule otherwise. No change of variable at the rim, no precomputed
+    singular rule. Units: none.
+    """
+    t0 = time.perf_counter()
+    edges = np.concatenate([[0.0], 1.0 - grading ** np.arange(1, levels + 1), [1.0]])
+    u, w = gauss_legendre(order)
+    lo, length = edges[:-1], np.diff(edges)
+    x = (lo[:, None] + length[:, None] * u[None, :]).ravel()
+    wx = (length[:, None] * w[None, :]).ravel()
+    W = ring_kernel(x[:, None], x[None, :]) * (x * wx)[None, :]
+    nodes, _ = gauss_legendre(order)
+    lam = barycentric_weights(order)
+    for p in range(edges.size - 1):
+        alpha, beta = edges[p], edges[p + 1]
+        dist = np.maximum(alpha - x, x - beta)
+        for i in np.flatnonzero(dist < NEAR_FACTOR * (beta - alpha)):
+            split = [alpha, min(max(x[i], alpha), beta), beta]
+            for j in range(order):
+
+                def f(y, xi_=x[i], j=j):
+                    gap = (y - alpha) / (beta - alpha) - nodes
+                    if not gap.all():
+                        basis = float(gap[j] == 0.0)
+                    else:
+                        terms = lam / gap
+                        basis = terms[j] / terms.sum()
+                    return 4.0 * ellipkm1(((xi_ - y) / (xi_ + y)) ** 2) / (xi_ + y) * y * basis
+
+                with warnings.catch_warnings():
+                    warnings.simplefilter("ignore", IntegrationWarning)
+                    W[i, p * order + j] = sum(
+                        quad(f, lo_, hi_, epsabs=epsabs, epsrel=1e-13, limit=200)[0]
+                        for lo_, hi_ in zip(split[:-1], split[1:])
+                        if hi_ > lo_
+                    )
+    res = {"levels": levels, "order": order, "grading": grading}
+    return _frozen_operator("nystrom-quad", res, x, W, x * wx, "lagrange", x.copy(), edges, t0)
+
+
+def _count(name, value, lo):
+    if isinstance(value, bool) or not float(value).is_integer() or int(value) < lo:
+        raise ValueError(f"{name}={value!r} is not allowed (allowed: an integer >= {lo})")
+    return int(value)
+
+
+def _resolution(method, resolution) -> dict:
+    """Validated resolution of ``method`` with defaults filled in (no rtol/strict)."""
+    defaults = ACCURATE_DEFAULT if method == "accurate" else PAPER_DEFAULT
+    allowed = set(defaults) | ({"rtol", "strict"} if method == "accurate" else set())
+    unknown = sorted(set(resolution) - allowed)
+    if unknown:
+        raise ValueError(
+            f"resolution={unknown!r} is not allowed for method={method!r} (allowed: {sorted(allowed)})"
+        )
+    res = {**defaults, **{k: resolution[k] for k in defaults if k in resolution}}
+    if method == "accurate":
+        res["levels"] = _count("levels", res["levels"], 1)
+        res["order"] = _count("order", res["order"], 2)
+        res["coarse"] = _count("coarse", res["coarse"], 1)
+        res["grading"] = float(in_range("grading", res["grading"], 0.0, 1.0, lo_open=True))
+    else:
+        res["N"] = _count("N", res["N"], 1)
+        res["M"] = _count("M", res["M"], 1)
+        choice("pz_rule", res["pz_rule"], PZ_RULES)
+    return res
+
+
+def _accurate_pair(res):
+    """The accurate method's base resolution and its finer check resolution."""
+    check = {**res, **{k: res[k] + v for k, v in ACCURATE_CHECK_STEP.items()}}
+    return res, check
+
+
+def accurate_resolutions(**resolution) -> tuple[dict, dict]:
+    """The accurate method's (base, check) resolutions for the given keywords."""
+    return _accurate_pair(_resolution("accurate", resolution))
+
+
+def _paper_op(method, res, N=None):
+    kernel = "approx" if method == "paper" else "exact"
+    return paper_operator(N or res["N"], res["M"], kernel, res["pz_rule"])
+
+
+def operator(method: str = "accurate", **resolution) -> DiscreteOperator:
+    """The cached operator of ``method`` at ``resolution`` (the accurate method's base one)."""
+    choice("method", method, METHODS)
+    res = _resolution(method, resolution)
+    return accurate_operator(**res) if method == "accurate" else _paper_op(method, res)
+
+
+# ---------------------------------------------------------------- solving ------
+def system_matrix(op: DiscreteOperator, eps: float, d: float) -> np.ndarray:
+    """eps (1 + d x^2) I + W: the dimensionless system of eq. (7) (right-hand side 1)."""
+    A = np.array(op.matrix)
+    A[np.diag_indices_from(A)] += eps * (1.0 + d * op.x**2)
+    return A
+
+
+def density(op: DiscreteOperator, eps: float, d: float) -> np.ndarray:
+    """Nodal values of the dimensionless pressure q for unit right-hand side."""
+    return np.linalg.solve(system_matrix(op, eps, d), np.ones(op.size))
+
+
+def load_moment(op: DiscreteOperator, eps, d) -> np.ndarray:
+    """Q = ∫_0^1 q x dx for each (eps, d) pair (broadcast arrays); one dense solve each."""
+    eps, d = np.broadcast_arrays(np.asarray(eps, float), np.asarray(d, float))
+    out = np.empty(eps.shape)
+    for idx in np.ndindex(eps.shape):
+        out[idx] = op.moment @ density(op, eps[idx], d[idx])
+    return out
+
+
+def _compliance_from_moment(Q, E1, nu1, a):
+    return (1.0 - nu1**2) / (2.0 * np.pi**2 * a * E1 * Q)
+
+
+def compliance_from_operator(op: DiscreteOperator, E1, nu1, E2, h0, d, a=1.0) -> np.ndarray:
+    """C = delta_z/P_z from a given discretization (no error control)."""
+    E1, nu1, E2, h0, d, a = _inputs(E1, nu1, E2, h0, d, a)
+    Q = load_moment(op, binder_parameter(E1, nu1, E2, h0, a), d)
+    return _compliance_from_moment(Q, E1, nu1, a)
+
+
+def _check_tolerance(estimate, rtol, strict):
+    bad = ~(np.asarray(estimate) <= rtol)
+    if bad.any():
+        worst = float(np.nanmax(np.where(bad, estimate, np.nan)))
+        msg = (
+            f"accurate normal compliance: error estimate {worst:.2e} exceeds rtol={rtol:.1e} at "
+            f"{int(bad.sum())} point(s); raise levels/order"
+        )
+        if strict:
+            raise ToleranceError(msg)
+        warnings.warn(msg, ToleranceWarning, stacklevel=3)
+    return ~bad
+
+
+def compliance_with_error(E1, nu1, E2, h0, d, a=1.0, method: str = "accurate", **resolution):
+    """(C, error_estimate, converged): C of :func:`compliance` with its self-check.
+
+    ``error_estimate`` is ``|C - C_check|/C_check``: for ``"accurate"`` against the
+    check resolution (levels + 4, order + 4), reporting the finer C; for the paper
+    methods against (2N, M), reporting C at N (their estimate measures
+    self-convergence only, not the bias of I_a). ``converged`` is
+    ``error_estimate <= rtol``; only ``"accurate"`` warns (or raises with
+    ``strict=True``) when it fails.
+    """
+    choice("method", method, METHODS)
+    res = _resolution(method, resolution)
+    rtol = float(positive("rtol", resolution.get("rtol", DEFAULT_RTOL)))
+    strict = bool(resolution.get("strict", False))
+    E1, nu1, E2, h0, d, a = _inputs(E1, nu1, E2, h0, d, a)
+    eps = binder_parameter(E1, nu1, E2, h0, a)
+    if method == "accurate":
+        base, check = _accurate_pair(res)
+        Q_ref = load_moment(accurate_operator(**check), eps, d)
+        Q_alt = load_moment(accurate_operator(**base), eps, d)
+    else:
+        Q_ref = load_moment(_paper_op(method, res), eps, d)
+        Q_alt = load_moment(_paper_op(method, res, 2 * res["N"]), eps, d)
+    estimate = np.abs(Q_ref / Q_alt - 1.0)
+    if method == "accurate":
+        converged = _check_tolerance(estimate, rtol, strict)
+    else:
+        converged = estimate <= rtol
+    return _compliance_from_moment(Q_ref, E1, nu1, a), estimate, converged
+
+
+def compliance(E1, nu1, E2, h0, d, a=1.0, method: str = "accurate", **resolution) -> np.ndarray:
+    r"""Normal compliance C = delta_z/P_z of eqs. (7), (9), vectorized over broadcast inputs.
+
+    Parameters: ``E1`` particle Young's modulus, ``nu1`` its Poisson ratio
+    (-1 < nu1 < 0.5), ``E2`` binder constrained modulus, ``h0`` binder thickness at
+    r = 0, ``d`` shape parameter (0 <= d < 1), ``a`` contact radius; any
+    consistent units, C in length/force. ``method``: ``"accurate"`` (default),
+    ``"paper"``, ``"paper-exact-kernel"`` (module docstring). ``resolution``:
+    ``levels, order, grading, coarse, rtol, strict`` for ``"accurate"``;
+    ``N, M, pz_rule`` for the paper's scheme.
+
+    The accurate method always verifies itself against a finer resolution and
+    warns with :class:`ToleranceWarning` (raises with ``strict=True``) where the
+    estimate exceeds ``rtol`` (default 1e-10). The paper methods return the scheme's
+    value at the given resolution with no error control.
+    """
+    choice("method", method, METHODS)
+    if method == "accurate":
+        return compliance_with_error(E1, nu1, E2, h0, d, a, method, **resolution)[0]
+    return compliance_from_operator(operator(method, **resolution), E1, nu1, E2, h0, d, a)
+
+
+@dataclass(frozen=True, eq=False)
+class NormalSolution:
+    """A solution of eq. (7) with its diagnostics.
+
+    ``r``: collocation nodes (units of a's length); ``p``: the pressure at ``r`` for
+    a unit approach delta_z = 1 (in the length unit of ``a``), so ``p`` is in units
+    of E1 per length and the pressure of any other approach is ``delta_z * p``;
+    ``P_z``: its resultant (9), ``= 1/C``; ``C``: the compliance;
+    ``epsilon``: :func:`binder_parameter`; ``error_estimate``, ``converged``: as in
+    :func:`compliance_with_error`; ``condition_number``: 1-norm condition number of
+    the system matrix (LAPACK estimate); ``wall_time``: seconds for this call,
+    including assembly if it was not cached; ``resolution``: the resolution of ``p``.
+    """
+
+    method: str
+    r: np.ndarray
+    p: np.ndarray
+    P_z: float
+    C: float
+    epsilon: float
+    resolution: dict
+    error_estimate: float
+    converged: bool
+    condition_number: float
+    wall_time: float
+
+
+def condition_number(A: np.ndarray) -> float:
+    """1-norm condition number estimate of A from its LU factors (LAPACK dgecon)."""
+    lu, _ = sla.lu_factor(A)
+    rcond, info = sla.lapack.dgecon(lu, np.linalg.norm(A, 1), norm="1")
+    if info != 0:
+        raise RuntimeError(f"dgecon failed (info={info})")
+    return np.inf if rcond == 0.0 else 1.0 / rcond
+
+
+def solve(E1, nu1, E2, h0, d, a=1.0, method: str = "accurate", **resolution) -> NormalSolution:
+    """Solve eq. (7) at one parameter point; the pressure profile and diagnostics.
+
+    Scalar inputs only (see :func:`compliance` for the parameters). For
+    ``"accurate"`` the profile is that of the finer (check) resolution.
+    """
+    t0 = time.perf_counter()
+    values = _inputs(E1, nu1, E2, h0, d, a)
+    if values[0].size != 1:
+        raise ValueError(
+            f"solve() got arrays of shape {values[0].shape} (allowed: scalars; use compliance() for arrays)"
+        )
+    E1, nu1, E2, h0, d, a = (float(v) for v in values)
+    C, est, conv = compliance_with_error(E1, nu1, E2, h0, d, a, method, **resolution)
+    res = _resolution(method, resolution)
+    op = accurate_operator(**_accurate_pair(res)[1]) if method == "accurate" else _paper_op(method, res)
+    eps = float(binder_parameter(E1, nu1, E2, h0, a))
+    A = system_matrix(op, eps, d)
+    q = np.linalg.solve(A, np.ones(op.size))
+    scale = np.pi * E1 / ((1.0 - nu1**2) * a)
+    order = np.argsort(op.x)
+    return NormalSolution(
+        method=method,
+        r=a * op.x[order],
+        p=scale * q[order],
+        P_z=1.0 / float(C),
+        C=float(C),
+        epsilon=eps,
+        resolution=dict(op.resolution),
+        error_estimate=float(est),
+        converged=bool(conv),
+        condition_number=condition_number(A),
+        wall_time=time.perf_counter() - t0,
+    )
+

@@ -1,0 +1,8 @@
+"""Gather the chunk NetCDF files of a sweep into one file."""
+from bindercontact import io, sweeps
+from bindercontact.workflow_support import logged
+
+with logged(snakemake):
+    parts = [io.read_dataset(p) for p in snakemake.input]
+    io.write_dataset(sweeps.gather(*parts, dim=snakemake.params.dim), snakemake.output.nc,
+                     config=snakemake.params.cfg)
