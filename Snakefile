@@ -19,8 +19,10 @@ include: "workflow/rules/kernel.smk"
 include: "workflow/rules/hfunc.smk"
 include: "workflow/rules/bounds.smk"
 include: "workflow/rules/normal.smk"
+include: "workflow/rules/tangential.smk"
 include: "workflow/rules/adequacy.smk"
 include: "workflow/rules/report.smk"
+include: "workflow/rules/compare.smk"
 
 
 rule all:
@@ -30,6 +32,8 @@ rule all:
         rules.stage2.input,
         rules.stage3.input,
         rules.stage4.input,
+        rules.stage5.input,
+        rules.stage6.input,
         rules.adequacy_stage.input,
         rules.report.output,
         rules.used_config.output,

@@ -79,3 +79,37 @@ normal_cost:
   generic_steps: [3, 4, 5, 6]
   targets: [1.0e-8, 1.0e-6, 1.0e-4]
   sweep_points: 61
+tangential:
+  # Stage 5 sweep of the Fig. 4 scene (G1/G2 log grid), extreme ratios for the limits,
+  # solver resolution (empty: the defaults, verified against a second resolution).
+  ratios: {lo: 1.0e-3, hi: 1.0e+3, n: 25}
+  extreme_ratios: [1.0e-5, 1.0e-4, 1.0e+4, 1.0e+5]
+  resolution: {}
+tangential_coupling:
+  nu_values: [0.0, 0.01, 0.02, 0.05, 0.1, 0.2, 0.3, 0.4, 0.45, 0.49]
+  ratios: [0.1, 1.0, 10.0]
+  d_values: [0.0, 0.5]
+  fit_max_nu: 0.1
+tangential_derivation:
+  ratio: 1.0
+  d_values: [0.0, 0.5]
+  rho_points: [0.0, 0.3, 0.7, 0.95]
+  phi_points: [0.0, 0.7853981633974483, 1.5707963267948966]
+  nu_points: [0.0, 0.2, 0.45]
+tangential_convergence:
+  cases:
+    - {ratio: 1.0e-3, h0_over_a: 0.01, d: 0.9, nu1: 0.45}
+    - {ratio: 1.0, h0_over_a: 0.25, d: 0.5, nu1: 0.2}
+  levels: [6, 10, 14, 18]
+  orders: [6, 9, 12]
+  fixed_order: 12
+  fixed_levels: 20
+  modes: [1, 2, 3, 4]
+  mesh_modes: 3
+  reference: {levels: 26, order: 14}
+tangential_cost:
+  case: {ratio: 1.0, h0_over_a: 0.25, d: 0.5, nu1: 0.2}
+  resolutions: [[8, 8], [12, 10], [16, 10], [20, 12]]
+  repeats: 5
+  point_ratios: [0.001, 0.01, 0.1, 1.0, 10.0, 100.0, 1000.0]
+  reference: {levels: 26, order: 14}

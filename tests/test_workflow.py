@@ -16,6 +16,12 @@ STAGE_OUTPUTS = {
     "4": ["results/normal/sweep.nc", "results/normal/convergence.nc", "results/normal/stability.nc",
           "results/normal/cost.nc", "results/claims/claims_4.json", "results/figures/fig_stability.png",
           "results/figures/fig_normal_convergence.png"],
+    "5": ["results/tangential/sweep.nc", "results/tangential/coupling.nc", "results/tangential/derivation.nc",
+          "results/tangential/convergence.nc", "results/tangential/cost.nc", "results/claims/claims_5.json",
+          "results/claims/claims_5-coupling.json", "results/claims/claims_5-derivation.json",
+          "results/figures/fig_coupling.png"],
+    "6": ["results/figures/fig_4.png", "results/figures/fig_4_tangential.png", "results/figures/fig_cost.png",
+          "results/report/replication.md", "results/report/replication.html", "results/report/claims.json"],
     "adequacy": ["results/adequacy/adequacy.nc", "results/adequacy/model_choice.nc",
                  "results/claims/claims_adequacy.json", "results/figures/fig_model_choice.png"],
 }
@@ -25,9 +31,13 @@ def test_full_run_builds_every_stage(tiny_run):
     for stage, outputs in STAGE_OUTPUTS.items():
         for out in outputs:
             assert (tiny_run / out).stat().st_size > 0, out
-        judged = json.loads((tiny_run / f"results/claims/claims_{stage}.json").read_text())
+    for claims_file in sorted((tiny_run / "results/claims").glob("claims_*.json")):
+        stage = claims_file.stem.removeprefix("claims_")
+        judged = json.loads(claims_file.read_text())
         assert {c["id"] for c in judged} == set(claims.ledger(stage))
         assert all(c["verdict"] in claims.VERDICTS for c in judged)
+    stages = {p.stem.removeprefix("claims_") for p in (tiny_run / "results/claims").glob("claims_*.json")}
+    assert stages == {e["stage"] for e in claims.ledger().values()}  # every stage of the ledger is judged
     ds = io.read_dataset(tiny_run / "results/kernel/kernel.nc")
     assert json.loads(ds.attrs["config"])["n_linear"] == 20
     assert not list((tiny_run / "results").rglob("*.tmp"))

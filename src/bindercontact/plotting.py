@@ -212,3 +212,96 @@ def fig_stability(ds: xr.Dataset, path, dpi: int = 150) -> Path:
         axes[2].set(xlabel="E1/E2", ylabel="1-norm condition number", title="conditioning")
         axes[0].legend(fontsize=6)
         return save(fig, path, dpi)
+
+
+def fig_coupling(ds: xr.Dataset, path, dpi: int = 150) -> Path:
+    """The neglected coupling of (12): |C_scalar/C_vector - 1| against nu1 on log axes,
+    each ratio and d, with a nu1^2 guide; and the axisymmetric (one-mode) truncation."""
+    with plt.rc_context(STYLE):
+        fig, (ax, ax2) = plt.subplots(1, 2, figsize=(9.0, 3.8))
+        nu = ds.nu1.values
+        pos = nu > 0
+        k = 0
+        for d in ds.d.values:
+            for r in ds.ratio.values:
+                e = abs(ds.rel_diff.sel(d=d, ratio=r).values)
+                p = float(ds.exponent.sel(d=d, ratio=r))
+                ax.loglog(nu[pos], np.maximum(e[pos], 1e-17), "-o", ms=3, color=f"C{k}",
+                          label=f"G1/G2 = {r:g}, d = {d:g} (p = {p:.2f})")
+                e2 = abs(ds.rel_diff_axisymmetric.sel(d=d, ratio=r).values)
+                ax2.loglog(nu[pos], np.maximum(e2[pos], 1e-17), "-o", ms=3, color=f"C{k}")
+                k += 1
+        guide = nu[pos]
+        ax.loglog(guide, 1e-3 * (guide / guide.max()) ** 2, "k:", label="slope 2 guide")
+        ax.set(xlabel="nu1", ylabel="|C_scalar/C_vector - 1|", title="eq. (12) as posed vs full Cerruti")
+        ax.legend(fontsize=6)
+        ax2.set(xlabel="nu1", ylabel="|C_axisym/C_vector - 1|", title="one-mode truncation of (12)")
+        return save(fig, path, dpi)
+
+
+def _fig4_panels(C_norm_best, C_norm_num: dict, rel_dev: dict, ratio, d_values, xlabel, title, path, dpi):
+    with plt.rc_context(STYLE):
+        fig, (ax, ax2) = plt.subplots(1, 2, figsize=(10.0, 4.0))
+        for i, d in enumerate(d_values):
+            color = f"C{i}"
+            ax.semilogx(ratio, C_norm_best.sel(d=d), "-", color=color, lw=1.6, label=f"C1 + C2, d = {d:g}")
+            for (name, cn), ls in zip(C_norm_num.items(), ("--", ":", "-.")):
+                ax.semilogx(ratio, cn.sel(d=d), ls, color=color, lw=1.0, label=f"{name}, d = {d:g}")
+            for (name, dev), ls in zip(rel_dev.items(), ("-", "--", ":")):
+                ax2.semilogx(ratio, 100 * dev.sel(d=d), ls, color=color, label=f"{name}, d = {d:g}")
+        ax.set(xlabel=xlabel, ylabel="C_norm", title=title)
+        ax.legend(fontsize=6)
+        ax2.axhline(0, color="k", lw=0.6)
+        ax2.set(xlabel=xlabel, ylabel="relative deviation (%)", title="against the accurate solution")
+        ax2.legend(fontsize=6)
+        return save(fig, path, dpi)
+
+
+def fig_4(ds: xr.Dataset, path, dpi: int = 150) -> Path:
+    """Fig. 4 redrawn: C_norm (46)-(47) of the best estimate C1z + C2z (solid), the
+    accurate solution of (7) (dashed) and the paper's Appendix A scheme (dotted); and
+    the relative deviation of the best estimate and of the scheme from the accurate C."""
+    acc = ds.C.sel(scheme="accurate")
+    num = {"accurate (7)": ds.C_norm.sel(scheme="accurate")}
+    dev = {"(C1 + C2)/C - 1": ds.C_best / acc - 1}
+    if "paper" in ds.scheme.values:
+        num["Appendix A (I_a)"] = ds.C_norm.sel(scheme="paper")
+        dev["Appendix A/C - 1"] = ds.C.sel(scheme="paper") / acc - 1
+    return _fig4_panels(ds.C_norm_best, num, dev, ds.ratio.values, ds.d.values, "E1/E2",
+                        f"Fig. 4: normal, h0 = {ds.attrs['h0_over_a']:g} a, nu1 = {ds.attrs['nu1']:g}", path, dpi)
+
+
+def fig_4_tangential(ds: xr.Dataset, path, dpi: int = 150) -> Path:
+    """The tangential twin of Fig. 4: C_norm of C1x + C2x (43) against the vector
+    (full Cerruti) and scalar (eq. 12) solutions, and the relative deviations."""
+    num = {f"{m} model": ds.C_norm.sel(model=m) for m in ds.model.values}
+    dev = {f"(C1 + C2)/C_{m} - 1": ds.best_rel_dev.sel(model=m) for m in ds.model.values}
+    return _fig4_panels(ds.C_norm_best, num, dev, ds.ratio.values, ds.d.values, "G1/G2",
+                        "Fig. 4 twin: tangential", path, dpi)
+
+
+def fig_cost(normal: xr.Dataset, tangential: xr.Dataset, path, dpi: int = 150) -> Path:
+    """Accuracy against cost: |relative error| against wall time per point (median of
+    repeats, cached operators) and for a cold call, for every method and resolution;
+    closed forms as points. Normal (stage 4) and tangential (stage 5) side by side."""
+    with plt.rc_context(STYLE):
+        fig, axes = plt.subplots(1, 3, figsize=(12.0, 4.0))
+        floor = 1e-16
+        for col, (ax, tcol) in enumerate(zip(axes[:2], ("time_per_point", "time_first"))):
+            for i, fam in enumerate(dict.fromkeys(normal.family.values)):
+                sel = normal.family == fam
+                err = np.maximum(abs(normal.rel_error.where(sel, drop=True)), floor)
+                t = normal[tcol].where(sel, drop=True)
+                style = "*" if str(fam).startswith("closed") else "-o"
+                ax.loglog(t, err, style, ms=5 if style == "*" else 3, color=f"C{i}", label=str(fam))
+            ax.set(xlabel=f"{'per point (cached)' if col == 0 else 'cold call'} [s]",
+                   ylabel="|C/C_ref - 1|", title=f"normal (7): {'per point' if col == 0 else 'cold'}")
+        axes[0].legend(fontsize=6)
+        ax = axes[2]
+        for i, m in enumerate(tangential.model.values):
+            err = np.maximum(abs(tangential.error.sel(model=m)), floor)
+            ax.loglog(tangential.solve_time.sel(model=m), err, "-o", ms=3, color=f"C{i}", label=f"{m}, warm")
+            ax.loglog(tangential.cold_time.sel(model=m), err, "--s", ms=3, color=f"C{i}", label=f"{m}, cold")
+        ax.set(xlabel="wall time [s]", ylabel="|C/C_ref - 1|", title="tangential (12) and vector model")
+        ax.legend(fontsize=6)
+        return save(fig, path, dpi)

@@ -71,3 +71,34 @@ normal_cost:
   generic_steps: [3]
   targets: [1.0e-6, 1.0e-4]
   sweep_points: 3
+tangential:
+  ratios: [0.01, 1.0, 100.0]
+  extreme_ratios: [1.0e-5, 1.0e+5]
+  resolution: {}
+tangential_coupling:
+  nu_values: [0.0, 0.02, 0.05, 0.3]
+  ratios: [1.0]
+  d_values: [0.5]
+  fit_max_nu: 0.05
+tangential_derivation:
+  ratio: 1.0
+  d_values: [0.5]
+  rho_points: [0.3, 0.9]
+  phi_points: [0.0, 1.5707963267948966]
+  nu_points: [0.0, 0.3]
+tangential_convergence:
+  cases:
+    - {ratio: 1.0, h0_over_a: 0.25, d: 0.5, nu1: 0.2}
+  levels: [4, 8]
+  orders: [5, 8]
+  fixed_order: 8
+  fixed_levels: 10
+  modes: [1, 2]
+  mesh_modes: 2
+  reference: {levels: 12, order: 10}
+tangential_cost:
+  case: {ratio: 1.0, h0_over_a: 0.25, d: 0.5, nu1: 0.2}
+  resolutions: [[4, 6], [6, 8]]
+  repeats: 1
+  point_ratios: [1.0]
+  reference: {levels: 12, order: 10}

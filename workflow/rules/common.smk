@@ -6,11 +6,15 @@ CLAIMS = f"{RESULTS}/claims"
 LOGS = f"{RESULTS}/logs"
 
 # What the report collects: each stage's claims file and figures.
-STAGE_CLAIMS = [f"{CLAIMS}/claims_{stage}.json" for stage in ("1", "2", "3", "4", "adequacy")]
+STAGE_CLAIMS = [
+    f"{CLAIMS}/claims_{stage}.json"
+    for stage in ("1", "2", "3", "4", "5", "5-coupling", "5-derivation", "adequacy")
+]
 STAGE_FIGURES = [
     f"{FIGURES}/{name}.png"
     for name in (
         "fig_A1", "fig_H", "fig_2", "fig_normal_convergence", "fig_stability",
+        "fig_coupling", "fig_4", "fig_4_tangential", "fig_cost",
         "fig_adequacy", "fig_model_choice",
     )
 ]
@@ -51,4 +55,17 @@ def scene_params(name):
     return section(name) | {
         "h0_over_a": config["scene"]["h0_over_a"],
         "nu1": config["scene"]["nu1"],
+    }
+
+
+def tangential_sweep_cfg(index):
+    """The tangential sweep's settings for one chunk: one value of d of the scene."""
+    cfg = section("tangential")
+    return {
+        "ratios": cfg["ratios"],
+        "d_values": [config["scene"]["d"][int(index)]],
+        "h0_over_a": config["scene"]["h0_over_a"],
+        "nu1": config["scene"]["nu1"],
+        "extreme_ratios": cfg["extreme_ratios"],
+        "resolution": cfg["resolution"],
     }

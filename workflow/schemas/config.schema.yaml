@@ -2,7 +2,7 @@ $schema: "http://json-schema.org/draft-07/schema#"
 description: Configuration of the bindercontact replication workflow.
 type: object
 additionalProperties: false
-required: [kernel, hfunc, bounds, plot, scene, adequacy, adequacy_cost, model_choice, normal, normal_convergence, normal_stability, normal_cost]
+required: [kernel, hfunc, bounds, plot, scene, adequacy, adequacy_cost, model_choice, normal, normal_convergence, normal_stability, normal_cost, tangential, tangential_coupling, tangential_derivation, tangential_convergence, tangential_cost]
 definitions:
   count:
     type: integer
@@ -62,6 +62,25 @@ definitions:
       grading: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1}
       coarse: {type: integer, minimum: 0}
       rtol: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1}
+  tangential_resolution:
+    type: object
+    additionalProperties: false
+    properties:
+      levels: {type: integer, minimum: 1, maximum: 60}
+      order: {type: integer, minimum: 2, maximum: 40}
+      grading: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1}
+      interior: {type: integer, minimum: 1, maximum: 50}
+      modes: {type: integer, minimum: 1, maximum: 24}
+      tol: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1}
+  tangential_case:
+    type: object
+    additionalProperties: false
+    required: [ratio, h0_over_a, d, nu1]
+    properties:
+      ratio: {$ref: "#/definitions/positive"}
+      h0_over_a: {type: number, exclusiveMinimum: 0, maximum: 1}
+      d: {$ref: "#/definitions/shape_parameter"}
+      nu1: {type: number, minimum: 0, exclusiveMaximum: 0.5}
   paper_resolution:
     type: object
     additionalProperties: false
@@ -214,3 +233,56 @@ properties:
       generic_steps: {type: array, minItems: 1, items: {type: integer, minimum: 2, maximum: 12}}
       targets: {type: array, minItems: 1, items: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1}}
       sweep_points: {type: integer, minimum: 1}
+  tangential:
+    type: object
+    additionalProperties: false
+    required: [ratios, extreme_ratios, resolution]
+    properties:
+      ratios: {$ref: "#/definitions/ratio_axis"}
+      extreme_ratios: {$ref: "#/definitions/positive_grid"}
+      resolution: {$ref: "#/definitions/tangential_resolution"}
+  tangential_coupling:
+    type: object
+    additionalProperties: false
+    required: [nu_values, ratios, d_values, fit_max_nu]
+    properties:
+      nu_values: {type: array, minItems: 3, items: {type: number, minimum: 0, exclusiveMaximum: 0.5}}
+      ratios: {$ref: "#/definitions/positive_grid"}
+      d_values: {$ref: "#/definitions/d_grid"}
+      fit_max_nu: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 0.5}
+  tangential_derivation:
+    type: object
+    additionalProperties: false
+    required: [ratio, d_values, rho_points, phi_points, nu_points]
+    properties:
+      ratio: {$ref: "#/definitions/positive"}
+      d_values: {$ref: "#/definitions/d_grid"}
+      rho_points: {type: array, minItems: 1, items: {type: number, minimum: 0, exclusiveMaximum: 1}}
+      phi_points: {type: array, minItems: 1, items: {type: number, minimum: 0, maximum: 6.283185307179586}}
+      nu_points: {type: array, minItems: 1, items: {type: number, minimum: 0, exclusiveMaximum: 0.5}}
+  tangential_convergence:
+    type: object
+    additionalProperties: false
+    required: [cases, levels, orders, fixed_order, fixed_levels, modes, mesh_modes, reference]
+    properties:
+      cases: {type: array, minItems: 1, items: {$ref: "#/definitions/tangential_case"}}
+      levels: {type: array, minItems: 2, items: {type: integer, minimum: 1, maximum: 60}}
+      orders: {type: array, minItems: 2, items: {type: integer, minimum: 2, maximum: 40}}
+      fixed_order: {type: integer, minimum: 2, maximum: 40}
+      fixed_levels: {type: integer, minimum: 1, maximum: 60}
+      modes: {type: array, minItems: 2, items: {type: integer, minimum: 1, maximum: 24}}
+      mesh_modes: {type: integer, minimum: 1, maximum: 24}
+      reference: {$ref: "#/definitions/tangential_resolution"}
+  tangential_cost:
+    type: object
+    additionalProperties: false
+    required: [case, resolutions, repeats, point_ratios, reference]
+    properties:
+      case: {$ref: "#/definitions/tangential_case"}
+      resolutions:
+        type: array
+        minItems: 1
+        items: {type: array, minItems: 2, maxItems: 2, items: {type: integer, minimum: 1, maximum: 60}}
+      repeats: {$ref: "#/definitions/repeats"}
+      point_ratios: {$ref: "#/definitions/positive_grid"}
+      reference: {$ref: "#/definitions/tangential_resolution"}

@@ -1,7 +1,7 @@
-"""Draw one figure from a NetCDF file with a library plotting function."""
+"""Draw one figure from NetCDF files with a library plotting function (inputs in order)."""
 from bindercontact import io
 from bindercontact.workflow_support import logged, resolve
 
 with logged(snakemake):
     draw = resolve(snakemake.params.draw)
-    draw(io.read_dataset(snakemake.input.nc), snakemake.output.fig, **snakemake.params.style)
+    draw(*[io.read_dataset(p) for p in snakemake.input], snakemake.output.fig, **snakemake.params.style)
