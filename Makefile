@@ -7,13 +7,16 @@ BIN    := $(VENV)/bin
 CORES  ?= 2
 STAMP  := $(VENV)/.installed
 
-.PHONY: all test test-all test-slurm lint env clean-results gmsh-system-libraries
+.PHONY: all test test-slow test-all test-slurm lint env clean-results gmsh-system-libraries
 
 all: $(STAMP)
 	OPENBLAS_NUM_THREADS=1 $(BIN)/snakemake --cores $(CORES) --workflow-profile workflow/profiles/default
 
 test: $(STAMP)
 	OPENBLAS_NUM_THREADS=1 $(BIN)/python -m pytest -q
+
+test-slow: $(STAMP)
+	OPENBLAS_NUM_THREADS=1 $(BIN)/python -m pytest -q -m "slow and not slurm"
 
 test-all: $(STAMP)
 	OPENBLAS_NUM_THREADS=1 $(BIN)/python -m pytest -q -m "not slurm"

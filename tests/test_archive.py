@@ -6,10 +6,13 @@ import subprocess
 import sys
 import tarfile
 
+import pytest
+
 from bindercontact import archive, io
 from conftest import ROOT, run_snakemake
 
 
+@pytest.mark.slow
 def test_archive_and_verify(tiny_run, tmp_path):
     run_snakemake(tiny_run, "results/archive/t.tar.gz")
     tar_path = tiny_run / "results/archive/t.tar.gz"

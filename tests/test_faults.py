@@ -32,6 +32,7 @@ def all_outputs_valid(results):
     return len(ncs)
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("sig", [signal.SIGTERM, signal.SIGKILL], ids=["SIGTERM", "SIGKILL"])
 def test_interrupted_run_then_rerun_completes_with_valid_outputs(tiny_run, tmp_path, sig):
     work = copy_workflow(tmp_path, TINY)
@@ -53,6 +54,7 @@ def test_interrupted_run_then_rerun_completes_with_valid_outputs(tiny_run, tmp_p
     assert "Nothing to be done" in run_snakemake(work, "--dry-run").stdout
 
 
+@pytest.mark.slow
 def test_two_rebuilds_are_identical_in_content(tiny_run, tmp_path):
     other = copy_workflow(tmp_path, TINY)
     run_snakemake(other)

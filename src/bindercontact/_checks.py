@@ -52,6 +52,15 @@ def positive(name: str, value) -> np.ndarray:
     return x
 
 
+def nonnegative(name: str, value) -> np.ndarray:
+    """Check ``value >= 0`` elementwise (radii)."""
+    x = as_float_array(name, value)
+    bad = x < 0
+    if bad.any():
+        raise ValueError(f"{name}={_first_bad(x, bad)!r} must be non-negative (allowed: {name} >= 0)")
+    return x
+
+
 def shape_parameter(d) -> np.ndarray:
     """The binder shape parameter d of eq. (1): 0 <= d < 1."""
     return in_range("d", d, 0.0, 1.0)
@@ -76,3 +85,25 @@ def choice(name: str, value, allowed) -> str:
     if value not in allowed:
         raise ValueError(f"{name}={value!r} is not allowed (allowed: {', '.join(map(repr, allowed))})")
     return value
+
+
+def flag(name: str, value) -> bool:
+    """A yes/no option: exactly True or False (no truthy strings)."""
+    if not isinstance(value, (bool, np.bool_)):
+        raise ValueError(f"{name}={value!r} is not allowed (allowed: True or False)")
+    return bool(value)
+
+
+def integer(name: str, value, lo: int, hi: int) -> int:
+    """An integer option in [lo, hi] (booleans rejected)."""
+    if isinstance(value, (bool, np.bool_)) or not isinstance(value, (int, np.integer)) or not lo <= value <= hi:
+        raise ValueError(f"{name}={value!r} is not allowed (allowed: an integer in [{lo}, {hi}])")
+    return int(value)
+
+
+def scalar(name: str, value) -> float:
+    """One finite real number (functions that solve one problem at a time)."""
+    x = as_float_array(name, value)
+    if x.size != 1:
+        raise ValueError(f"{name} has shape {x.shape} (allowed: scalars; use the vectorized compliance())")
+    return float(x.reshape(()))

@@ -247,7 +247,9 @@ def normal_compliance(E1, nu1, E2, h0, d, a=1.0, estimate: str = "best", H_sourc
     the paper's fit). E1: particle Young's modulus; E2: binder constrained modulus.
     """
     choice("estimate", estimate, NORMAL_ESTIMATES)
+    choice("H_source", H_source, H_SOURCES)
     nu1, h0, d, a = _common(nu1, h0, d, a)
+    broadcast(E1=positive("E1", E1), nu1=nu1, E2=positive("E2", E2), h0=h0, d=d, a=a)
     C1 = binder_compliance_normal(E2, h0, d, a)
     C2 = particle_compliance_normal(E1, nu1, a)
     return _combine(C1, C2, d, estimate, H_source, upper_factor=1.0)
@@ -261,7 +263,9 @@ def tangential_compliance(G1, nu1, G2, h0, d, a=1.0, estimate: str = "best", H_s
     G1, G2: shear moduli.
     """
     choice("estimate", estimate, NORMAL_ESTIMATES)
+    choice("H_source", H_source, H_SOURCES)
     nu1, h0, d, a = _common(nu1, h0, d, a)
+    broadcast(G1=positive("G1", G1), nu1=nu1, G2=positive("G2", G2), h0=h0, d=d, a=a)
     C1 = binder_compliance_tangential(G2, h0, d, a)
     C2 = particle_compliance_tangential(G1, nu1, a)
     return _combine(C1, C2, d, estimate, H_source, upper_factor=2.0 / (2.0 - nu1))

@@ -470,11 +470,23 @@ def _solve(system: _System, moduli: dict, nu1: float, res: Resolution, mode: str
 
 def _particle_modulus(E1) -> np.ndarray:
     """E1 > 0, or +inf for a rigid particle."""
-    x = np.asarray(E1, dtype=float)
-    if np.isposinf(x).any():
-        positive("E1", np.where(np.isposinf(x), 1.0, x))
-        return x
-    return positive("E1", x)
+    try:
+        x = np.asarray(E1, dtype=float)
+    except (TypeError, ValueError) as exc:
+        raise ValueError(f"E1={E1!r} is not a real number (allowed: E1 > 0, or inf for a rigid particle)") from exc
+    bad = ~(np.isposinf(x) | (np.isfinite(x) & (x > 0)))
+    if x.size == 0:
+        raise ValueError("E1 is an empty array (allowed: a scalar or a non-empty array)")
+    if bad.any():
+        raise ValueError(f"E1={x[bad].flat[0]!r} is not allowed (allowed: E1 > 0, or inf for a rigid particle)")
+    return x
+
+
+def _one(name: str, x: np.ndarray) -> float:
+    """A validated array that must hold a single value (solve one joint at a time)."""
+    if np.size(x) != 1:
+        raise ValueError(f"{name} has shape {np.shape(x)} (allowed: scalars; use normal_compliance() for arrays)")
+    return float(np.reshape(x, ()))
 
 
 def solve(E1, nu1, G2, nu2, h0, d, a=1.0, **resolution) -> FEMSolution:
@@ -486,10 +498,10 @@ def solve(E1, nu1, G2, nu2, h0, d, a=1.0, **resolution) -> FEMSolution:
     radius. Scalars only (see :func:`normal_compliance` for arrays). The returned
     compliance is delta/P in the units of the inputs; fields are in units of a and G2.
     """
-    E1 = float(_particle_modulus(E1))
-    nu1, nu2 = float(poisson_ratio("nu1", nu1)), float(poisson_ratio("nu2", nu2))
-    G2, h0, a = float(positive("G2", G2)), float(positive("h0", h0)), float(positive("a", a))
-    d = float(shape_parameter(d))
+    E1 = _one("E1", _particle_modulus(E1))
+    nu1, nu2 = _one("nu1", poisson_ratio("nu1", nu1)), _one("nu2", poisson_ratio("nu2", nu2))
+    G2, h0, a = _one("G2", positive("G2", G2)), _one("h0", positive("h0", h0)), _one("a", positive("a", a))
+    d = _one("d", shape_parameter(d))
     res = resolution_from(**resolution)
     rigid = bool(np.isposinf(E1))
     system = _system(h0 / a, d, res, True, not rigid)
@@ -507,7 +519,8 @@ def solve_punch(E1, nu1, a=1.0, interface="frictionless", **resolution) -> FEMSo
     (1 - nu1^2)/(2 a E1)) or ``"bonded"`` (no slip; Mossakovskii). Fields in units of
     a and G1.
     """
-    E1, nu1, a = float(positive("E1", E1)), float(poisson_ratio("nu1", nu1)), float(positive("a", a))
+    E1, nu1 = _one("E1", positive("E1", E1)), _one("nu1", poisson_ratio("nu1", nu1))
+    a = _one("a", positive("a", a))
     choice("interface", interface, INTERFACES)
     res = resolution_from(**resolution)
     sol = _solve(_system(1.0, 0.0, res, False, True), {"particle": (1.0, nu1)}, nu1, res, interface)

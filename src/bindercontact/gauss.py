@@ -14,6 +14,8 @@ from functools import lru_cache
 
 import numpy as np
 
+from ._checks import integer
+
 
 @lru_cache(maxsize=64)
 def gauss_legendre(n: int) -> tuple[np.ndarray, np.ndarray]:
@@ -30,6 +32,8 @@ def graded_rule(length: float, levels: int, n: int, sigma: float = 0.25):
     distances ``t`` from the singular end (exact, not formed as differences) and
     the weights, as read-only arrays.
     """
+    integer("levels", levels, 1, 200)
+    integer("n", n, 1, 200)
     edges = np.concatenate([[0.0], length * sigma ** np.arange(levels, -1, -1)])
     x, w = gauss_legendre(n)
     h = np.diff(edges)

@@ -26,7 +26,7 @@ from __future__ import annotations
 import numpy as np
 from scipy.special import ellipkm1
 
-from ._checks import as_float_array, choice, in_range
+from ._checks import as_float_array, broadcast, choice, in_range, nonnegative
 
 SQRT2 = np.sqrt(2.0)
 
@@ -43,7 +43,14 @@ def _modulus(k, one_minus_k=None) -> tuple[np.ndarray, np.ndarray]:
         k = in_range("k", k, 0.0, 1.0)
         return k, 1.0 - k
     omk = in_range("one_minus_k", one_minus_k, 0.0, 1.0, lo_open=True, hi_open=False)
-    return 1.0 - omk if k is None else as_float_array("k", k), omk
+    if k is None:
+        return 1.0 - omk, omk
+    k = in_range("k", k, 0.0, 1.0, hi_open=False)  # k may round to 1 when 1 - k is tiny
+    clash = np.abs(k + omk - 1.0) > 4 * np.finfo(float).eps
+    if clash.any():
+        raise ValueError(f"k and one_minus_k disagree: k + one_minus_k = {(k + omk).flat[0]!r} "
+                         "(allowed: k + one_minus_k = 1 to rounding; pass k=None with one_minus_k)")
+    return k, omk
 
 
 def ring_integral(k, one_minus_k=None) -> np.ndarray:
@@ -66,10 +73,9 @@ def ring_kernel(r, rho, diff=None) -> np.ndarray:
     of the inputs. Infinite at r = rho (logarithmic singularity) and singular at
     r = rho = 0.
     """
-    r = np.asarray(r, dtype=float)
-    rho = np.asarray(rho, dtype=float)
+    r, rho = broadcast(r=nonnegative("r", r), rho=nonnegative("rho", rho))
+    d = (r - rho) if diff is None else broadcast(r=r, diff=as_float_array("diff", diff))[1]
     s = r + rho
-    d = (r - rho) if diff is None else np.asarray(diff, dtype=float)
     with np.errstate(divide="ignore", invalid="ignore"):
         return 4.0 * ellipkm1((d / s) ** 2) / s
 

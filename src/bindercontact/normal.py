@@ -84,7 +84,7 @@ import scipy.linalg as sla
 from scipy.integrate import IntegrationWarning, quad
 from scipy.special import ellipkm1
 
-from ._checks import broadcast, choice, in_range, poisson_ratio, positive, shape_parameter
+from ._checks import broadcast, choice, flag, in_range, poisson_ratio, positive, shape_parameter
 from .gauss import gauss_legendre
 from .kernels import ring_integral_approx, ring_kernel
 from .quadrature import barycentric_weights, lagrange_matrix, log_graded_rule, sqrt_edge_panels
@@ -492,7 +492,7 @@ def compliance_with_error(E1, nu1, E2, h0, d, a=1.0, method: str = "accurate", *
     choice("method", method, METHODS)
     res = _resolution(method, resolution)
     rtol = float(positive("rtol", resolution.get("rtol", DEFAULT_RTOL)))
-    strict = bool(resolution.get("strict", False))
+    strict = flag("strict", resolution.get("strict", False))
     E1, nu1, E2, h0, d, a = _inputs(E1, nu1, E2, h0, d, a)
     eps = binder_parameter(E1, nu1, E2, h0, a)
     if method == "accurate":

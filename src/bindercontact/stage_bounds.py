@@ -200,4 +200,16 @@ def judge_bounds_claims(ds: xr.Dataset, evidence: str) -> list[dict]:
             "text-figure2-equation-refs", "text", "erratum", evidence,
             "'the values of b1 in eqn (21) and b2 in eqn (25)' should cite eqns (32) and (40).",
         ),
+        claims.judge(
+            "text-symbol-slips", "text", "erratum", evidence,
+            "read as: delta_x in (12); E_2 in (15); q_1 in (18); delta_z in (20); C_num in (A13); "
+            "P_x, delta_x, P_x after (14). None changes a result.",
+        ),
+        claims.judge(
+            "text-tangential-bounds-summary", {"2/(2 - nu1) at nu1 = 0.2": 2.0 / 1.8,
+                                               "2/(2 - nu1) at nu1 = 0.45": 2.0 / 1.55},
+            "erratum", evidence,
+            "the summary drops the factor 2/(2 - nu1) of (35) (1.111 at nu1 = 0.2); with b1 alone "
+            "the stated upper value is below (35), so the sentence is right only at nu1 = 0.",
+        ),
     ]

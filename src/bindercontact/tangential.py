@@ -65,7 +65,7 @@ from functools import lru_cache
 import numpy as np
 import scipy.linalg as sla
 
-from ._checks import as_float_array, broadcast, choice, in_range, poisson_ratio, positive, shape_parameter
+from ._checks import as_float_array, broadcast, choice, flag, in_range, poisson_ratio, positive, shape_parameter
 from .cerruti import ring_kernel_L, ring_kernel_T
 from .gauss import gauss_legendre
 
@@ -450,6 +450,7 @@ def solve(G1, nu1, G2, h0, d, a=1.0, model: str = "vector", check: bool = True,
     estimate is NaN and ``converged`` is None.
     """
     choice("model", model, MODELS)
+    flag("check", check)
     vals = _physical(G1, nu1, G2, h0, d, a)
     if any(v.ndim for v in vals):
         raise ValueError("solve takes scalar parameters (use compliance() for arrays)")
@@ -488,6 +489,7 @@ def compliance(G1, nu1, G2, h0, d, a=1.0, model: str = "vector", check: bool = T
     Arguments as in :func:`solve`; one solve per broadcast element.
     """
     choice("model", model, MODELS)
+    flag("check", check)
     arrays = broadcast(**dict(zip(("G1", "nu1", "G2", "h0", "d", "a"), _physical(G1, nu1, G2, h0, d, a))))
     out = np.empty(arrays[0].shape)
     for idx in np.ndindex(out.shape):

@@ -32,6 +32,8 @@ def section(name):
     def ordered(value):
         if isinstance(value, dict):
             return {k: ordered(value[k]) for k in sorted(value)}
+        if isinstance(value, list):
+            return [ordered(v) for v in value]
         return value
 
     return ordered(config[name])

@@ -96,3 +96,17 @@
   paper_value: "eqns (21), (25)"
   method: "read"
   tolerance: "logical"
+- id: text-symbol-slips
+  stage: 3
+  where: "eqs. (12), (15), (18), (20), (A13) and the text after (14)"
+  statement: "delta_N in (12); E_z in (15); p1 in (18); delta_x in (20); C_mom in (A13); P_r, delta_y, P_y after (14)"
+  paper_value: "as printed"
+  method: "read against the surrounding definitions"
+  tolerance: "logical"
+- id: text-tangential-bounds-summary
+  stage: 3
+  where: "text after eq. (41)"
+  statement: "the true tangential compliance must be between (C1x + b1 C2x) and (b2 C1x + C2x)"
+  paper_value: "upper factor b1"
+  method: "compare with the upper bound (35), whose factor is 2 b1/(2 - nu1)"
+  tolerance: "exact"
