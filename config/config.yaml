@@ -71,7 +71,7 @@ normal_cost:
   # Benchmark at one scene point: medians of repeats, single-threaded (OPENBLAS_NUM_THREADS=1).
   ratio: 1.0
   d: 0.25
-  repeats: 7
+  repeats: 5
   cold_repeats: 3
   accurate_steps: [3, 4, 5, 6, 7, 8, 10, 12]
   paper_N: [10, 20, 40, 80, 160, 320]
@@ -110,6 +110,6 @@ tangential_convergence:
 tangential_cost:
   case: {ratio: 1.0, h0_over_a: 0.25, d: 0.5, nu1: 0.2}
   resolutions: [[8, 8], [12, 10], [16, 10], [20, 12]]
-  repeats: 5
-  point_ratios: [0.001, 0.01, 0.1, 1.0, 10.0, 100.0, 1000.0]
+  repeats: 3
+  point_ratios: [0.001, 0.1, 1.0, 10.0, 1000.0]
   reference: {levels: 26, order: 14}
