@@ -113,3 +113,11 @@ tangential_cost:
   repeats: 3
   point_ratios: [0.001, 0.1, 1.0, 10.0, 1000.0]
   reference: {levels: 26, order: 14}
+adequacy_map:
+  # The larger FEM map (target adequacy_map; not built by default).
+  h0: [0.01, 0.02, 0.05, 0.1, 0.25, 0.5]
+  nu2: [0.0, 0.1, 0.2, 0.3, 0.4, 0.45]
+  stiffness_ratio: [0.01, 0.1, 1.0, 10.0, 100.0]
+  d: [0.0, 0.25, 0.5]
+  grading: 0.35
+  L: 1000.0

@@ -78,3 +78,16 @@ def test_agrees_and_holds():
     assert claims.agrees(1.0004, 1.0, 5e-4) == "reproduced"
     assert claims.agrees(1.001, 1.0, 5e-4) == "not reproduced"
     assert claims.holds(False) == "not reproduced"
+
+
+def test_progress_prints_counts_at_tenths():
+    import io as _io
+
+    from bindercontact.progress import Progress
+
+    out = _io.StringIO()
+    tick = Progress(25, "solves", stream=out)
+    assert [tick.step(i) for i in range(25)] == list(range(25))
+    lines = out.getvalue().splitlines()
+    assert lines[0] == "2 of 25 solves" and lines[-1] == "25 of 25 solves"
+    assert len(lines) == 13

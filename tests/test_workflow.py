@@ -79,6 +79,21 @@ def all_rules(workdir) -> set[str]:
     return set(proc.stdout.split())
 
 
+def test_nu1_change_reruns_stages_4_to_6_not_1_to_3(tiny_run, tmp_path):
+    cfg = yaml.safe_load((tiny_run / "config/config.yaml").read_text())
+    cfg["scene"]["nu1"] = 0.3
+    alt = tmp_path / "alt.yaml"
+    alt.write_text(yaml.safe_dump(cfg))
+    planned = planned_rules(tiny_run, "--configfile", str(alt))
+    assert {"normal_sweep_chunk", "normal_sweep", "normal_claims", "normal_convergence", "normal_stability",
+            "normal_cost", "tangential_sweep_chunk", "tangential_sweep", "tangential_claims",
+            "tangential_derivation", "adequacy", "adequacy_cost", "fig_4",
+            "fig_4_tangential", "fig_cost", "report"} <= planned
+    assert not planned & {"kernel_grid", "kernel_claims", "fig_A1", "hfunc", "hfunc_claims", "fig_H",
+                          "bounds", "bounds_claims", "fig_2",
+                          "tangential_coupling"}  # the coupling study sweeps nu1 itself
+
+
 def test_forcerun_of_a_stage_reruns_it_and_its_dependents(tiny_run):
     assert planned_rules(tiny_run, "--forcerun", "bounds") == {"bounds", "bounds_claims", "fig_2", "report"}
 

@@ -21,6 +21,7 @@ from scipy.special import ellipe
 from . import claims
 from . import closed_form as cf
 from . import normal as nm
+from .progress import Progress
 
 ONE = {"units": "1"}
 C_UNITS = {"units": "1/(a E2)"}
@@ -102,7 +103,8 @@ def sweep_dataset(
     h0 = float(h0_over_a)
 
     def accurate_grid(rs):
-        sols = [[nm.solve(r, nu1, 1.0, h0, dd, **mres["accurate"]) for r in rs] for dd in d]
+        tick = Progress(len(rs) * len(d), "accurate solves (normal)")
+        sols = [[tick.step(nm.solve(r, nu1, 1.0, h0, dd, **mres["accurate"])) for r in rs] for dd in d]
         return sols, np.array([[s.C for s in row] for row in sols])
 
     sols, C_acc = accurate_grid(ratios)

@@ -29,6 +29,7 @@ from ._checks import as_float_array, in_range, poisson_ratio, shape_parameter
 from . import closed_form as cf
 from . import tangential as T
 from .gauss import gauss_legendre
+from .progress import Progress
 
 ONE = {"units": "1"}
 C_UNITS = {"units": "1/(a G2)"}
@@ -116,7 +117,8 @@ def sweep_dataset(ratios=None, d_values=(0.0, 0.25, 0.5), h0_over_a: float = 0.2
     h0 = float(h0_over_a)
 
     def grid(rs):
-        return [[[_solve(r, nu1, h0, dd, model, res) for r in rs] for dd in d] for model in MODELS]
+        tick = Progress(len(rs) * len(d) * len(MODELS), "tangential solves")
+        return [[[tick.step(_solve(r, nu1, h0, dd, model, res)) for r in rs] for dd in d] for model in MODELS]
 
     sols, ext_sols = grid(ratios), grid(ext)
 

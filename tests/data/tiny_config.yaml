@@ -102,3 +102,10 @@ tangential_cost:
   repeats: 1
   point_ratios: [1.0]
   reference: {levels: 12, order: 10}
+adequacy_map:
+  h0: [0.1]
+  nu2: [0.3]
+  stiffness_ratio: [1.0]
+  d: [0.0]
+  grading: 0.5
+  L: 1000.0

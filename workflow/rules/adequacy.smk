@@ -108,3 +108,19 @@ rule adequacy_stage:
         rules.adequacy_claims.output,
         rules.fig_adequacy.output,
         rules.fig_model_choice.output,
+
+
+rule adequacy_map:
+    # A larger FEM map (its own target, not part of `all`; meant for the SLURM profile):
+    # snakemake --workflow-profile workflow/profiles/slurm adequacy_map
+    output:
+        nc=f"{RESULTS}/adequacy/map.nc",
+    params:
+        builder="stage_adequacy:sweep_dataset",
+        cfg=section("adequacy_map") | {"nu1": config["scene"]["nu1"]},
+    log:
+        f"{LOGS}/adequacy_map.log",
+    conda:
+        "../envs/bindercontact.yaml"
+    script:
+        "../scripts/dataset.py"

@@ -2,7 +2,7 @@ $schema: "http://json-schema.org/draft-07/schema#"
 description: Configuration of the bindercontact replication workflow.
 type: object
 additionalProperties: false
-required: [kernel, hfunc, bounds, plot, scene, adequacy, adequacy_cost, model_choice, normal, normal_convergence, normal_stability, normal_cost, tangential, tangential_coupling, tangential_derivation, tangential_convergence, tangential_cost]
+required: [kernel, hfunc, bounds, plot, scene, adequacy, adequacy_cost, model_choice, normal, normal_convergence, normal_stability, normal_cost, tangential, tangential_coupling, tangential_derivation, tangential_convergence, tangential_cost, adequacy_map]
 definitions:
   count:
     type: integer
@@ -286,3 +286,18 @@ properties:
       repeats: {$ref: "#/definitions/repeats"}
       point_ratios: {$ref: "#/definitions/positive_grid"}
       reference: {$ref: "#/definitions/tangential_resolution"}
+  adequacy_map:
+    description: The larger FEM map (target adequacy_map).
+    type: object
+    additionalProperties: false
+    required: [h0, nu2, stiffness_ratio, d, grading, L]
+    properties:
+      h0: {$ref: "#/definitions/positive_grid"}
+      nu2:
+        type: array
+        minItems: 1
+        items: {$ref: "#/definitions/poisson_ratio"}
+      stiffness_ratio: {$ref: "#/definitions/positive_grid"}
+      d: {$ref: "#/definitions/d_grid"}
+      grading: {$ref: "#/definitions/fem_grading"}
+      L: {type: number, minimum: 5}
