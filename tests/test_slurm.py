@@ -22,7 +22,7 @@ from pathlib import Path
 
 import pytest
 
-from bindercontact import io
+from bindercontact import archive, io
 from conftest import ROOT, copy_workflow
 
 pytestmark = [pytest.mark.slurm, pytest.mark.timeout(600)]
@@ -100,12 +100,20 @@ def test_every_job_ran_as_a_slurm_job(slurm_run, cluster, capsys):
     assert all(state == ["COMPLETED", "localhost"] for state in states.values()), states
 
 
+# Figures drawn from wall-clock timings: they differ between any two runs, local or not.
+TIMING_FIGURES = {"fig_cost.png"}
+
+
 def test_outputs_equal_a_local_run(slurm_run, tiny_run):
     work = slurm_run[0]
     files = result_files(tiny_run)
     assert files and result_files(work) == files
     for rel in sorted(files):
         if rel.suffix == ".nc":
-            assert io.content_hash(io.read_dataset(work / rel)) == io.content_hash(io.read_dataset(tiny_run / rel)), rel
-        else:
+            # every variable exactly equal (rtol = 0), wall-clock timings compared by structure
+            assert archive.compare_netcdf(tiny_run / rel, work / rel, rtol=0.0) == [], rel
+            ds = io.read_dataset(tiny_run / rel)
+            if not any(archive.is_timing(v) for v in ds.variables.values()):
+                assert io.content_hash(io.read_dataset(work / rel)) == io.content_hash(ds), rel
+        elif rel.name not in TIMING_FIGURES:
             assert (work / rel).read_bytes() == (tiny_run / rel).read_bytes(), rel
