@@ -36,6 +36,7 @@ def test_full_run_builds_every_stage(tiny_run):
         judged = json.loads(claims_file.read_text())
         assert {c["id"] for c in judged} == set(claims.ledger(stage))
         assert all(c["verdict"] in claims.VERDICTS for c in judged)
+        assert all("origin" in c for c in judged if c["verdict"] == "erratum"), stage
     stages = {p.stem.removeprefix("claims_") for p in (tiny_run / "results/claims").glob("claims_*.json")}
     assert stages == {e["stage"] for e in claims.ledger().values()}  # every stage of the ledger is judged
     ds = io.read_dataset(tiny_run / "results/kernel/kernel.nc")

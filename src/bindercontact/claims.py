@@ -9,7 +9,9 @@ number or a property, a figure) is an entry in ``data/claims/<stage>.yaml`` with
 ``statement``     what the paper says;
 ``paper_value``   the paper's number or property (a string when not a number);
 ``method``        how we measure it;
-``tolerance``     what counts as agreement (a string; the judging code applies it).
+``tolerance``     what counts as agreement (a string; the judging code applies it);
+``origin``        optional, for errata: our reading of whether the slip is the
+                  transcription's or the printed paper's.
 
 A stage measures its claims and calls :func:`judge` for each; :func:`write_claims`
 merges the verdicts with their definitions and writes ``claims_<stage>.json``. A

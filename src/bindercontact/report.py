@@ -67,8 +67,10 @@ def sections(records: list[dict], figures: list[str]) -> list[tuple[str, object]
         }))
     errata = [r for r in records if r["verdict"] == "erratum"]
     out.append(("Errata", {
-        "header": ["claim", "where", "as printed", "intended / correct form and evidence"],
-        "rows": [[r["id"], r["where"], r["statement"], r.get("detail", "")] for r in errata],
+        "header": ["claim", "where", "as printed", "intended / correct form and evidence",
+                   "origin (our reading: transcription or printed paper)"],
+        "rows": [[r["id"], r["where"], r["statement"], r.get("detail", ""), r.get("origin", "not classified")]
+                 for r in errata],
     }))
     out.append(("Conventions", {"header": ["symbol", "meaning"], "rows": [list(c) for c in CONVENTIONS]}))
     out.append(("Figures", list(figures)))

@@ -1,4 +1,5 @@
 - id: adequacy-E1-modulus
+  origin: "printed paper (eq. (3) defines the wrong modulus for E1)"
   stage: adequacy
   where: "eq. (3) with eq. (6)"
   statement: "E1 in (6) is the particle's constraint modulus E1 = 2 G1 (1 - nu1)/(1 - 2 nu1)"

@@ -1,4 +1,5 @@
 - id: A1-bounds
+  origin: "transcription (a missing square root)"
   stage: 1
   where: "Appendix A, eq. (A1) with (A2)-(A3)"
   statement: "Z J(k) < I(k) < J(k), J = J1 + J2"
@@ -13,6 +14,7 @@
   method: "evaluate the closed form"
   tolerance: "half a unit in the sixth decimal (5e-7 relative)"
 - id: A4-endpoints
+  origin: "transcription (the same missing root)"
   stage: 1
   where: "Appendix A, note after eq. (A4)"
   statement: "I_a(k) = I(k) at k = 0 and k -> 1"

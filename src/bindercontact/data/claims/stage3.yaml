@@ -48,6 +48,7 @@
   method: "f on the (d, rho) grid against both bounds; the bounds' sharpness at rho = 0 and rho = a"
   tolerance: "1e-13 (a/h0)"
 - id: B1-prefactor
+  origin: "transcription (garbled symbol b; wrong equation number)"
   stage: 3
   where: "Appendix B, eq. (B1)"
   statement: "f(rho/a) = (2a/(b h0)) ∫_0^pi arctan(X1/X2) dphi/X2"
@@ -55,6 +56,7 @@
   method: "derive the prefactor; compare (B1) with the definition (27) by adaptive quadrature"
   tolerance: "1e-11 relative"
 - id: B3-B4-derivative
+  origin: "printed paper or transcription (slips in a derivation)"
   stage: 3
   where: "Appendix B, eqs. (B3)-(B4)"
   statement: "df/drho as printed, with X1' = -rho sin^2(phi) < 0"
@@ -62,6 +64,7 @@
   method: "differentiate (B1) by hand; sign checked by finite differences of f"
   tolerance: "exact derivation"
 - id: eq22-dimensions
+  origin: "printed paper or transcription (a^3 for a)"
   stage: 3
   where: "eq. (22)"
   statement: "p2(r) = Pz/(2 pi a^3) (a^2 - r^2)^(-1/2)"
@@ -76,6 +79,7 @@
   method: "adaptive quadrature at d in {0, 0.3, 0.9}"
   tolerance: "1e-12 relative"
 - id: eq38-monotone-wording
+  origin: "printed paper (a wording slip)"
   stage: 3
   where: "text before eq. (38)"
   statement: "Since p(r)r is a monotonically decreasing function"
@@ -90,6 +94,7 @@
   method: "(4/(pi X)) ∫ f p2 rho drho by graded Gauss quadrature on the d-grid"
   tolerance: "1e-12"
 - id: text-figure2-equation-refs
+  origin: "transcription or printed paper (equation numbers)"
   stage: 3
   where: "text after eq. (41)"
   statement: "the values of b1 in eqn (21) and b2 in eqn (25)"
@@ -97,6 +102,7 @@
   method: "read"
   tolerance: "logical"
 - id: text-symbol-slips
+  origin: "transcription (garbled symbols, labels)"
   stage: 3
   where: "eqs. (12), (15), (18), (20), (A13) and the text after (14)"
   statement: "delta_N in (12); E_z in (15); p1 in (18); delta_x in (20); C_mom in (A13); P_r, delta_y, P_y after (14)"
@@ -104,6 +110,7 @@
   method: "read against the surrounding definitions"
   tolerance: "logical"
 - id: text-tangential-bounds-summary
+  origin: "printed paper (summary drops a factor)"
   stage: 3
   where: "text after eq. (41)"
   statement: "the true tangential compliance must be between (C1x + b1 C2x) and (b2 C1x + C2x)"

@@ -69,6 +69,7 @@
   method: "observed order of the Appendix A scheme with the exact kernel (Gauss points only, no product integration) against the accurate solution, N = 40 -> 320, M = 4, E1/E2 in {0.01, 1}"
   tolerance: "observed order below 2 (the order of piecewise-linear collocation on a smooth density)"
 - id: A9-hat-weights
+  origin: "printed paper (the scheme as written is inconsistent)"
   stage: 4
   where: "eq. (A9)"
   statement: "L_ij = h(r_j) delta_ij/E2 + lambda Delta sum_m I_a(rho_bar_j + Delta xi_m, r_i) eta_m/sqrt(r_i^2 + (rho_bar_j + Delta xi_m)^2), i, j = 1..N+1"
@@ -76,6 +77,7 @@
   method: "count intervals; implement the evident intent (hat-function weights of the linear interpolation of p)"
   tolerance: "logical"
 - id: A9-rho-factor
+  origin: "printed paper (a missing factor of the integrand)"
   stage: 4
   where: "eq. (A9) against (A5)"
   statement: "the quadrature of the integral in (A5) carries no factor rho"
@@ -83,6 +85,7 @@
   method: "Appendix A scheme (kernel I_a, N = 40, M = 4) with and without the rho factor at E1/E2 = 1, d = 0.25, the sweep's h0 and nu1"
   tolerance: "dimensional consistency; the printed form's relative change of C reported"
 - id: A10-delta
+  origin: "printed paper (a dimensionless step for a dimensional one)"
   stage: 4
   where: "eq. (A10)"
   statement: "Delta = 1/(2N)"
@@ -90,6 +93,7 @@
   method: "the scheme (kernel I_a, N = 40, M = 4) with Delta = 1/(2N) literally in (A9) and (A12) (Gauss points at rho_bar_j + xi/(2N)) for a = 2 against Delta = a/(2N)"
   tolerance: "dimensional consistency; relative change of C for a = 2 reported"
 - id: A11-index
+  origin: "transcription or printed paper (an index)"
   stage: 4
   where: "eq. (A11) against (A12)"
   statement: "p_j = delta_z L^-1_ij e_i"
@@ -97,6 +101,7 @@
   method: "p from column sums of L^-1 (as printed) against row sums (p = L^-1 e, as (A12) uses), kernel I_a, N = 40, M = 4, E1/E2 = 1, d = 0.25"
   tolerance: "relative change of C reported"
 - id: A12-end-weight
+  origin: "printed paper (quadrature weights)"
   stage: 4
   where: "eq. (A12)"
   statement: "P_z = 4 pi Delta L^-1_ij e_j r_i delta_z"
@@ -104,6 +109,7 @@
   method: "C with the printed weights (no half weight at r = a) against the exact integral of the piecewise-linear p times r, kernel I_a, M = 4, N = 10, 40, 160, E1/E2 = 1, d = 0.25"
   tolerance: "relative change of C reported; first order in 1/N"
 - id: A12-equation-reference
+  origin: "transcription or printed paper (equation number)"
   stage: 4
   where: "text before eq. (A12)"
   statement: "P_z in eqn (10) can be expressed numerically"

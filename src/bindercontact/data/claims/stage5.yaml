@@ -72,6 +72,7 @@
   method: "displacement modes of q2 by the ring kernels (tanh-sinh quadrature with exact complements) at r/a in [0, 0.999]: u_x against C2x Px, and u_y (angular order 2) relative to u_x"
   tolerance: "u_x uniform = C2x Px to 1e-12 and u_y = 0 to 1e-13 relative (both models exact)"
 - id: eq29-missing-weight
+  origin: "printed paper (a missing factor, needed by (33))"
   stage: 5-derivation
   where: "eqs. (28)-(29)"
   statement: "f_x(rho, phi, nu1) = ∫∫ F(rho, r, theta, phi, nu1) r dr dtheta"
@@ -79,6 +80,7 @@
   method: "evaluate the right side of (28) with the solved scalar traction (G1/G2 = 1, h0 = 0.25 a, nu1 = 0.2, d in {0, 0.5}) with f_x as printed and with the weight 1/h(r) that multiplying (12) by r/h(r) produces"
   tolerance: "erratum if the corrected (28) reproduces delta_x to 1e-8 and the printed one misses it by more than 0.1 %"
 - id: eq33-two-pi
+  origin: "printed paper (consistent with (34), inconsistent with (35))"
   stage: 5-derivation
   where: "eq. (33)"
   statement: "f_x(rho, phi, 0) = 2 pi f(rho)"
@@ -93,6 +95,7 @@
   method: "f_x by 2D quadrature at nu in {0, 0.2, 0.45} on the (d, rho, phi) grid"
   tolerance: "f_x(nu) - f_x(0) <= 1e-13 a/h0 everywhere"
 - id: eq34-coefficient
+  origin: "printed paper (follows from (33))"
   stage: 5-derivation
   where: "eqs. (34)-(35)"
   statement: "delta_x <= C1x Px + 8 C2x h0/(a pi X (2 - nu1)) ∫∫ f q rho drho dphi, leading to (35)"
@@ -100,6 +103,7 @@
   method: "with the solved scalar traction: delta_x <= (34) with the coefficient 4/pi^2 of (28) <= (35) by Chebyshev with (1/a) ∫ f drho = a H/h0 (H from f checked against H(d)); the C2x term that the printed 8/pi leads to, relative to (35)'s"
   tolerance: "erratum if the chain with 4/pi^2 holds and reproduces (35) while 8/pi gives 2 pi times its C2x term"
 - id: eq37-Pz
+  origin: "transcription or printed paper (index z for x)"
   stage: 5-derivation
   where: "eq. (37)"
   statement: "delta_x = C1x (pi a^2 X/(h0 Px)) ∫∫ q r q2 h dr dtheta + C2x Pz"
