@@ -26,7 +26,6 @@ from __future__ import annotations
 from functools import lru_cache
 
 import numpy as np
-from scipy.special import ellipkm1
 
 from ._checks import broadcast, choice, poisson_ratio, positive, shape_parameter
 from .gauss import graded_rule

@@ -30,6 +30,8 @@ from . import closed_form as cf
 from . import tangential as T
 from .gauss import gauss_legendre
 from .progress import Progress
+from .sweeps import coords as _coords
+from .sweeps import ratio_grid
 
 ONE = {"units": "1"}
 C_UNITS = {"units": "1/(a G2)"}
@@ -44,28 +46,6 @@ AGREEMENT_TOL = 0.02
 
 
 # ------------------------------------------------------------------ helpers ----
-def ratio_grid(ratios) -> np.ndarray:
-    """G1/G2 values: a list, or ``{"lo": .., "hi": .., "n": ..}`` for a log-spaced grid."""
-    if isinstance(ratios, dict):
-        lo, hi, n = float(ratios["lo"]), float(ratios["hi"]), int(ratios["n"])
-        if not (0 < lo < hi) or n < 2:
-            raise ValueError(f"ratios={ratios!r} (allowed: 0 < lo < hi, n >= 2)")
-        return np.logspace(np.log10(lo), np.log10(hi), n)
-    out = np.asarray(ratios, dtype=float)
-    if out.ndim != 1 or out.size == 0 or (out <= 0).any():
-        raise ValueError(f"ratios={ratios!r} (allowed: a non-empty list of positive numbers)")
-    return out
-
-
-def _coords(**items):
-    """Coordinates with attrs: name=(values, long_name[, units])."""
-    out = {}
-    for name, spec in items.items():
-        values, long_name, *units = spec
-        out[name] = (name, np.asarray(values), {"units": units[0] if units else "1", "long_name": long_name})
-    return out
-
-
 @contextlib.contextmanager
 def _quiet():
     """Tolerance warnings are recorded in the datasets (``converged``), not printed."""
