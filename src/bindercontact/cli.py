@@ -256,6 +256,17 @@ def _rows(rows, width=52) -> list[str]:
     return [f"  {label:<{width}}{value}" for label, value in rows]
 
 
+def _inputs_block(units: str, inputs: dict, mod: str, length: str, moduli: list) -> list[str]:
+    """The inputs table: the two moduli and nu1 (named in ``moduli``), then a, h0, d."""
+    rows = [(f"{name:<3} = {_g(inputs[name])}{'' if name == 'nu1' else mod}", meaning) for name, meaning in moduli]
+    rows += [
+        (f"a   = {_g(inputs['a'])}{length}", "radius of the bonded area"),
+        (f"h0  = {_g(inputs['h0'])}{length}", "binder thickness on the axis"),
+        (f"d   = {_g(inputs['d'])}", "shape parameter, h = h0 (1 + d r^2/a^2)"),
+    ]
+    return [f"inputs ({'SI units' if units == 'SI' else 'consistent units'}):", *_rows(rows, width=24)]
+
+
 def _accurate_lines(acc) -> list[str]:
     status = "converged" if acc["converged"] else "NOT converged: the value is unreliable"
     return [f"    error estimate {_estimate(acc['error_estimate'])} (tolerance {acc['tolerance']:.0e}): {status}"]
@@ -268,15 +279,9 @@ def format_normal(law: dict, units: str = "SI") -> str:
     mod, length, comp, stiff = (f" {u[key]}" for key in ("modulus", "length", "compliance", "stiffness"))
     lines = [
         "normal contact law of a particle-binder joint (Zhu, Chang & Rish 1996)",
-        f"inputs ({'SI units' if units == 'SI' else 'consistent units'}):",
-        *_rows([
-            (f"E1  = {_g(i['E1'])}{mod}", "particle Young's modulus"),
-            (f"nu1 = {_g(i['nu1'])}", "particle Poisson ratio"),
-            (f"E2  = {_g(i['E2'])}{mod}", "binder constrained modulus"),
-            (f"a   = {_g(i['a'])}{length}", "radius of the bonded area"),
-            (f"h0  = {_g(i['h0'])}{length}", "binder thickness on the axis"),
-            (f"d   = {_g(i['d'])}", "shape parameter, h = h0 (1 + d r^2/a^2)"),
-        ], width=24),
+        *_inputs_block(units, i, mod, length, [("E1", "particle Young's modulus"),
+                                               ("nu1", "particle Poisson ratio"),
+                                               ("E2", "binder constrained modulus")]),
         "compliance C = delta/P (delta: one particle's centroid to the mid-plane)",
         *_rows([
             ("closed form, best estimate C1z + C2z, eq. (42)", _g(c["best"]) + comp),
@@ -333,15 +338,9 @@ def format_tangential(law: dict, units: str = "SI") -> str:
     mod, length, comp, stiff = (f" {u[key]}" for key in ("modulus", "length", "compliance", "stiffness"))
     lines = [
         "tangential contact law of a particle-binder joint (Zhu, Chang & Rish 1996)",
-        f"inputs ({'SI units' if units == 'SI' else 'consistent units'}):",
-        *_rows([
-            (f"G1  = {_g(i['G1'])}{mod}", "particle shear modulus"),
-            (f"nu1 = {_g(i['nu1'])}", "particle Poisson ratio"),
-            (f"G2  = {_g(i['G2'])}{mod}", "binder shear modulus"),
-            (f"a   = {_g(i['a'])}{length}", "radius of the bonded area"),
-            (f"h0  = {_g(i['h0'])}{length}", "binder thickness on the axis"),
-            (f"d   = {_g(i['d'])}", "shape parameter, h = h0 (1 + d r^2/a^2)"),
-        ], width=24),
+        *_inputs_block(units, i, mod, length, [("G1", "particle shear modulus"),
+                                               ("nu1", "particle Poisson ratio"),
+                                               ("G2", "binder shear modulus")]),
         "compliance C = delta_x/P_x (delta_x: one particle's centroid relative to the mid-plane)",
         *_rows([
             ("closed form, best estimate C1x + C2x, eq. (43)", _g(c["best"]) + comp),

@@ -37,6 +37,7 @@ import xarray as xr
 from . import claims
 from . import closed_form as cf
 from . import fem
+from .timing import median_seconds
 
 #: Models compared with FEM in the sweep.
 COMPARED = ("reduced (7), E2 = M2", "reduced (7), E2 = Young's", "closed form (42), E2 = M2")
@@ -208,15 +209,6 @@ def adequacy_dataset(h0, nu2, stiffness_ratio, d, h0_thin, convergence_point, gr
 
 
 # ---------------------------------------------------------------- cost --------
-def _median_seconds(call, repeats: int) -> float:
-    times = []
-    for _ in range(repeats):
-        t0 = time.perf_counter()
-        call()
-        times.append(time.perf_counter() - t0)
-    return float(np.median(times))
-
-
 def cost_dataset(point, nu1=0.2, grading=0.35, target_grading=0.18,
                  repeats_closed=200, repeats_reduced=20, repeats_fem=3) -> xr.Dataset:
     """Seconds per point of each model (median of repeats) at one joint.
@@ -254,7 +246,7 @@ def cost_dataset(point, nu1=0.2, grading=0.35, target_grading=0.18,
         fem_target,
     ]
     n_rep = [repeats_closed, repeats_reduced, repeats_fem, repeats_fem, repeats_fem]
-    seconds = np.array([_median_seconds(c, n) for c, n in zip(calls, n_rep)])
+    seconds = np.array([median_seconds(c, n) for c, n in zip(calls, n_rep)])
     return xr.Dataset(
         {
             "seconds_per_point": ("model", seconds, {"units": "s", "long_name": "median wall time per point"}),

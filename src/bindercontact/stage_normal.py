@@ -11,7 +11,6 @@ from __future__ import annotations
 
 import contextlib
 import json
-import time
 import warnings
 
 import numpy as np
@@ -24,6 +23,7 @@ from . import normal as nm
 from .progress import Progress
 from .sweeps import coords as _coords
 from .sweeps import ratio_grid
+from .timing import median_seconds
 
 ONE = {"units": "1"}
 C_UNITS = {"units": "1/(a E2)"}
@@ -584,15 +584,6 @@ def _quiet():
 
 
 # ---------------------------------------------------------------------- cost ---
-def _median_time(fn, repeats: int) -> float:
-    times = []
-    for _ in range(max(1, int(repeats))):
-        t0 = time.perf_counter()
-        fn()
-        times.append(time.perf_counter() - t0)
-    return float(np.median(times))
-
-
 def cost_dataset(
     ratio: float = 1.0,
     d: float = 0.25,
@@ -632,8 +623,8 @@ def cost_dataset(
             nm.compliance_from_operator(build(), *args)
 
         C = float(nm.compliance_from_operator(op, *args))
-        warm = _median_time(lambda: nm.compliance_from_operator(op, *args), repeats)
-        runs.append((family, label, op.size, C, _median_time(cold, cold_repeats), warm))
+        warm = median_seconds(lambda: nm.compliance_from_operator(op, *args), repeats)
+        runs.append((family, label, op.size, C, median_seconds(cold, cold_repeats), warm))
 
     for s in accurate_steps:
         operator_run("accurate", f"levels=order={s}", lambda s=s: nm.accurate_operator.__wrapped__(s, s))
@@ -645,8 +636,8 @@ def cost_dataset(
 
     C_v = float(nm.compliance(*args))
     runs.append(("accurate (verified)", f"defaults {base['levels']}/{check['levels']}",
-                 nm.accurate_operator(**check).size, C_v, _median_time(verified_cold, cold_repeats),
-                 _median_time(lambda: nm.compliance(*args), repeats)))
+                 nm.accurate_operator(**check).size, C_v, median_seconds(verified_cold, cold_repeats),
+                 median_seconds(lambda: nm.compliance(*args), repeats)))
     for kernel, family in (("approx", "paper"), ("exact", "paper-exact-kernel")):
         for n in paper_N:
             operator_run(family, f"N={n}, M={paper_M}",
@@ -655,7 +646,7 @@ def cost_dataset(
         operator_run("nystrom-quad", f"levels=order={s}", lambda s=s: nm.nystrom_quad_operator.__wrapped__(s, s))
     for est in ("best", "upper", "lower"):
         C = float(cf.normal_compliance(*args, estimate=est))
-        t = _median_time(lambda est=est: cf.normal_compliance(*args, estimate=est), repeats)
+        t = median_seconds(lambda est=est: cf.normal_compliance(*args, estimate=est), repeats)
         runs.append((f"closed form ({est})", est, 0, C, t, t))
 
     family, label, unknowns, C, t_first, t_point = (np.array(v) for v in zip(*runs))
@@ -676,7 +667,7 @@ def cost_dataset(
     i_acc, i_gen = families.index("accurate"), families.index("nystrom-quad")
     R = ratio_grid({"lo": 1e-3, "hi": 1e3, "n": int(sweep_points)})
     dgrid = np.array([0.0, 0.25, 0.5])[:, None]
-    sweep_t = _median_time(lambda: nm.compliance(R[None, :], nu1, 1.0, h0, dgrid), max(1, repeats // 2))
+    sweep_t = median_seconds(lambda: nm.compliance(R[None, :], nu1, 1.0, h0, dgrid), max(1, repeats // 2))
     sweep_t /= 3 * R.size
 
     data = {

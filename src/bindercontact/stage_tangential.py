@@ -32,6 +32,7 @@ from .gauss import gauss_legendre
 from .progress import Progress
 from .sweeps import coords as _coords
 from .sweeps import ratio_grid
+from .timing import median_seconds
 
 ONE = {"units": "1"}
 C_UNITS = {"units": "1/(a G2)"}
@@ -690,15 +691,6 @@ def _clear_caches():
     T.make_mesh.cache_clear()
 
 
-def _median_time(fn, repeats: int) -> float:
-    times = []
-    for _ in range(repeats):
-        start = time.perf_counter()
-        fn()
-        times.append(time.perf_counter() - start)
-    return float(np.median(times))
-
-
 def cost_dataset(case=None, resolutions=((8, 8), (12, 10), (16, 10), (20, 12)), repeats: int = 5,
                  point_ratios=None, reference: dict | None = None) -> xr.Dataset:
     """Error against wall time for both models, and the time per point of a checked solve.
@@ -726,14 +718,14 @@ def cost_dataset(case=None, resolutions=((8, 8), (12, 10), (16, 10), (20, 12)), 
             start = time.perf_counter()
             sol = _solve(c["ratio"], c["nu1"], c["h0_over_a"], c["d"], model, rk, check=False)
             cold[a, k] = time.perf_counter() - start
-            warm[a, k] = _median_time(lambda: _C(c, model, rk), repeats)
+            warm[a, k] = median_seconds(lambda: _C(c, model, rk), repeats)
             err[a, k] = abs(sol.compliance / ref - 1.0)
             size[a, k] = sol.diagnostics.unknowns
     point = np.empty((nm, ratios.size))
     for a, model in enumerate(MODELS):
         _solve(1.0, c["nu1"], c["h0_over_a"], c["d"], model, {})  # assemble once
         for j, r in enumerate(ratios):
-            point[a, j] = _median_time(lambda: _solve(r, c["nu1"], c["h0_over_a"], c["d"], model, {}), repeats)
+            point[a, j] = median_seconds(lambda: _solve(r, c["nu1"], c["h0_over_a"], c["d"], model, {}), repeats)
     data = {
         "error": (("model", "resolution"), err, {**ONE, "long_name": "|C/C_ref - 1|"}),
         "unknowns": (("model", "resolution"), size, {**ONE, "long_name": "number of unknowns"}),

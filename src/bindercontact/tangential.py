@@ -68,6 +68,7 @@ import scipy.linalg as sla
 from ._checks import as_float_array, broadcast, choice, flag, in_range, poisson_ratio, positive, shape_parameter
 from .cerruti import ring_kernel_L, ring_kernel_T
 from .gauss import gauss_legendre
+from .quadrature import lagrange_matrix
 
 MODELS = ("vector", "scalar")
 
@@ -173,7 +174,7 @@ class Mesh:
         x = in_range("x", x, 0.0, 1.0, hi_open=False)
         panel = np.clip(np.searchsorted(self.edges, x, side="right") - 1, 0, self.edges.size - 2)
         lo, hi = self.edges[panel], self.edges[panel + 1]
-        basis = _lagrange(self.order, (x - lo) / (hi - lo))  # x.shape + (order,)
+        basis = lagrange_matrix(self.order, (x - lo) / (hi - lo))  # x.shape + (order,)
         v = np.asarray(values, dtype=float)
         idx = panel[..., None] * self.order + np.arange(self.order)
         return np.sum(v[..., idx] * basis, axis=-1)
@@ -198,21 +199,6 @@ def make_mesh(levels: int, order: int, grading: float, interior: int) -> Mesh:
     panel = np.repeat(np.arange(h.size), order)
     local = np.tile(x, h.size)
     return Mesh(*_frozen(edges), order, *_frozen(nodes, weights, panel, local))
-
-
-def _lagrange(order: int, t) -> np.ndarray:
-    """Lagrange basis on the ``order`` Gauss nodes of [0, 1] at local coordinates ``t``."""
-    x, w = gauss_legendre(order)
-    lam = (-1.0) ** np.arange(order) * np.sqrt(x * (1.0 - x) * w)
-    diff = np.asarray(t, dtype=float)[..., None] - x
-    hit = diff == 0.0
-    with np.errstate(divide="ignore", invalid="ignore"):
-        terms = lam / diff
-        out = terms / terms.sum(axis=-1, keepdims=True)
-    rows = hit.any(axis=-1)
-    if rows.any():
-        out[rows] = hit[rows].astype(float)
-    return out
 
 
 @lru_cache(maxsize=1)
@@ -251,7 +237,7 @@ def _near_rules(mesh_key: tuple):
     rho = lo[pan][:, None] + h[pan][:, None] * tau
     off = mesh.separation(tgt, pan, tc[:, 0])[:, None]  # x_i - c, zero inside the panel
     sep = off + h[pan][:, None] * np.concatenate([tc * u, -(1.0 - tc) * u], axis=1)
-    basis = _lagrange(mesh.order, tau)
+    basis = lagrange_matrix(mesh.order, tau)
     return tgt, pan, rho, sep, wt, basis
 
 
