@@ -6,6 +6,7 @@ import pytest
 from bindercontact import contact_law as cl
 from bindercontact import envelope as ev
 from bindercontact import moduli
+from bindercontact.replication import reproducibility
 
 # A glass-bead joint: E1 = 70 GPa, binder G2 = 0.7 GPa, nu2 = 0.3 (E2 its constrained modulus), a = 1 mm.
 G2, NU2, A = 0.7e9, 0.3, 1e-3
@@ -90,14 +91,16 @@ def test_outside_the_box_only_fem_can_serve():
     assert np.isnan(r.error)
 
 
+@pytest.mark.regeneration
 def test_envelope_slice_regenerates():
-    """One (h0, nu2) node row of the stored envelope, recomputed from the layer model."""
+    """One (h0, nu2) node row of the stored envelope, recomputed from the layer model, within
+    the envelope's spread over BLAS kernels (:mod:`bindercontact.replication.reproducibility`)."""
     for problem in ev.PROBLEMS:
         t = ev.load_table(problem)
         i, j = 2, 3
         v = ev.node_values(problem, t["h0"][i:i + 1], t["nu2"][j:j + 1], t["log10_ratio"][::4],
                            t["grid_d"], t["grid_nu1"])
-        np.testing.assert_allclose(v[0, 0], t["values"][i, j, ::4], rtol=1e-9)
+        np.testing.assert_allclose(v[0, 0], t["values"][i, j, ::4], rtol=0, atol=reproducibility.ENVELOPE_VALUE)
 
 
 def test_envelope_covers_random_layer_points():

@@ -106,6 +106,7 @@ def test_fit_recovers_known_coefficients():
     assert np.allclose(coef, truth.coefficients, rtol=0, atol=1e-9) and err < 1e-9
 
 
+@pytest.mark.regeneration
 @pytest.mark.slow
 def test_fit_from_the_solver_reproduces_the_committed_digits():
     """The normal law's fit regenerated from solver runs with its recorded design."""

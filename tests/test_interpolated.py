@@ -12,6 +12,7 @@ from bindercontact import closed_form as cf
 from bindercontact import interpolated as ip
 from bindercontact import table_build as tb
 from bindercontact import table_validation as tv
+from bindercontact.replication import reproducibility
 
 BOX = {"log10_modulus_ratio": (-6, 6), "log10_h0_over_a": (-3, 1), "d": (0, 0.999), "nu1": (0, 0.499),
        "face_fraction": 0.25}
@@ -154,6 +155,7 @@ def _node(table, p, i):
     ("tangential", 6, [(0, 0, 0), (7, 8, 8)]),
     ("tangential", 16, [(8, 4, 1)]),
 ])
+@pytest.mark.regeneration
 def test_table_reproduces_solver_at_its_nodes(problem, p, nodes):
     """Regenerate a slice of the table with the solver at the recorded resolution: the
     committed coefficients give the same node values to 1e-13 (table and solver cannot drift)."""
@@ -170,9 +172,11 @@ def test_table_reproduces_solver_at_its_nodes(problem, p, nodes):
         assert abs(stored - fresh) < 1e-13
 
 
+@pytest.mark.regeneration
 @pytest.mark.parametrize("problem,p", [("normal", 9), ("tangential", 16)])
 def test_rebuilt_piece_reproduces_committed_coefficients(problem, p):
-    """One whole piece rebuilt from its recorded layout and resolution: the same coefficients."""
+    """One whole piece rebuilt from its recorded layout and resolution: the same coefficients, to
+    their spread over BLAS kernels (:mod:`bindercontact.replication.reproducibility`)."""
     table = ip.load_table(problem)
     meta = table.metadata
     edges, counts = meta["edges"][p:p + 2], meta["counts"][p:p + 1]
@@ -183,7 +187,7 @@ def test_rebuilt_piece_reproduces_committed_coefficients(problem, p):
         res = tb.piece_resolution(meta, p)
         fresh = tb.build_tangential_table(edges, counts, res["order"], res["grading"], res["interior"], **rule)
         assert int(fresh["levels"][0]) == res["levels"]
-    assert np.abs(fresh["coefficients"] - table.pieces[p].ravel()).max() < 1e-14
+    assert np.abs(fresh["coefficients"] - table.pieces[p].ravel()).max() <= reproducibility.FASTLAW_COEFFICIENT
 
 
 def test_pieces_built_apart_join_to_the_table_built_at_once():

@@ -5,6 +5,7 @@ import pytest
 
 from bindercontact import envelope, interpolated, moduli
 from bindercontact import layer_interpolated as li
+from bindercontact.replication import reproducibility
 from bindercontact.replication.stages.adequacy import layer_table as lt
 
 PROBLEMS = ("normal", "tangential")
@@ -45,20 +46,22 @@ def test_heldout_points_within_the_tables_bound(problem):
                                envelope.reduced_and_layer(problem, h0, nu2, ratio, d, nu1)[1], rtol=1e-10)
 
 
+@pytest.mark.regeneration
 @pytest.mark.parametrize("problem", PROBLEMS)
 def test_package_nodes_regenerate_from_the_layer_solver(problem):
     """A few nodes of the package table recomputed by the layer model: the interpolant passes
     through them (Chebyshev interpolation is exact at its nodes) and the tabulated layer bound
-    is the solver's there, so the table and the solver cannot drift apart."""
+    is the solver's there, so the table and the solver cannot drift apart. Tolerances: the
+    spread over BLAS kernels (:mod:`bindercontact.replication.reproducibility`)."""
     t = li.load_table(problem)
     total = int(np.prod(t.counts))
     index = np.random.default_rng(5).choice(total, 3, replace=False)
     coords = [np.concatenate(c) for c in zip(*(lt.node_coordinates(problem, t.counts, i, i + 1) for i in index))]
     q, b = lt.layer_values(problem, coords)
-    np.testing.assert_allclose(t.q(coords), q, rtol=0, atol=1e-12)
+    np.testing.assert_allclose(t.q(coords), q, rtol=0, atol=reproducibility.LAYER_TABLE_Q)
     flat = np.unravel_index(index, t.counts)
     ascending = tuple(n - 1 - i for n, i in zip(t.counts, flat))  # the bound is stored ascending
-    np.testing.assert_allclose(t.layer_nodes[ascending], b, rtol=1e-12)
+    np.testing.assert_allclose(t.layer_nodes[ascending], b, rtol=0, atol=reproducibility.LAYER_TABLE_BOUND)
 
 
 @pytest.mark.parametrize("problem", PROBLEMS)

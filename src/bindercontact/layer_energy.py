@@ -45,6 +45,7 @@ from dataclasses import dataclass
 from functools import lru_cache
 
 import numpy as np
+from scipy.special import eval_legendre
 
 from ._checks import frozen
 from .layer_basis import PanelBasis, panel_basis
@@ -90,6 +91,32 @@ def binder_geometry(basis: PanelBasis, h0, d, n):
     return x, h, hp, zeta, wz, np.broadcast_shapes(x.shape, zeta.shape)
 
 
+def thickness_modes(zeta, n: int) -> list[tuple]:
+    r"""The binder's k-th thickness modes and their zeta-derivatives, k = 1..n, at ``zeta``.
+
+    Returns [(e_k, e_k', o_k, o_k')], with Legendre polynomials P_j:
+
+    .. math:: e_k = \frac{P_{2k-2}(\zeta) - P_{2k}(\zeta)}{4k - 1}, \quad e_k' = -P_{2k-1}(\zeta);
+              \qquad o_k = \frac{P_{2k-1}(\zeta) - P_{2k+1}(\zeta)}{4k + 1}, \quad o_k' = -P_{2k}(\zeta).
+
+    The e_k are even and vanish at zeta = 1, the o_k odd and vanishing at zeta = 1: the
+    first n of each span the same spaces as 1 - zeta^{2k} and zeta (1 - zeta^{2k})
+    (e_1 = (1 - zeta^2)/2, o_1 = zeta (1 - zeta^2)/2), so the Ritz solution is that of the
+    monomial modes of the module docstring. Their derivatives are orthogonal on
+    (-1, 1), so the shear and axial-strain energies are nearly diagonal in the modes:
+    the monomials' Gram matrix is close to Hilbert's. At n = 4 and three nodes of the
+    layer tables the stiffness's condition number fell from 1.6e10-1.1e12 (monomials) to
+    3.6e7-9.5e8 (these modes), what the graded radial basis leaves (a diagonal scaling
+    does not lower it further), and the spread of q = ln(C/C_reduced) over BLAS kernels
+    from 3.3e-10 to 1.2e-11 at 40 nodes (:mod:`bindercontact.replication.reproducibility`).
+    """
+    out = []
+    for k in range(1, n + 1):
+        P = [eval_legendre(j, zeta) for j in range(2 * k - 2, 2 * k + 2)]  # P_{2k-2} .. P_{2k+1}
+        out.append(((P[0] - P[2]) / (4 * k - 1), -P[1], (P[1] - P[3]) / (4 * k + 1), -P[2]))
+    return out
+
+
 def _binder_strains(basis: PanelBasis, h0, d, n):
     """Coefficients E[field][component, derivative, p, q, m] and the volume weights."""
     x, h, hp, zeta, wz, shape = binder_geometry(basis, h0, d, n)
@@ -108,16 +135,14 @@ def _binder_strains(basis: PanelBasis, h0, d, n):
     vs[3, 0] = -zeta * hp / h
     vs[3, 1] = zeta + zero
     E["vs"] = vs
-    for k in range(1, n + 1):
+    for k, (f, df, g, dg) in enumerate(thickness_modes(zeta, n), start=1):
         U = field()
-        f, df = 1.0 - zeta ** (2 * k), -2.0 * k * zeta ** (2 * k - 1)
         U[0, 1] = f + zero
         U[0, 0] = -zeta * hp / h * df
         U[1, 0] = f / x
         U[3, 0] = df / h
         E[f"U{k}"] = U
         W = field()
-        g, dg = zeta * (1.0 - zeta ** (2 * k)), 1.0 - (2 * k + 1) * zeta ** (2 * k)
         W[2, 0] = dg / h
         W[3, 0] = -zeta * hp / h * dg
         W[3, 1] = g + zero

@@ -49,7 +49,7 @@ import numpy as np
 
 from ._checks import frozen
 from .layer_basis import PanelBasis, panel_basis
-from .layer_energy import LayerParts, assemble, binder_geometry, lens_geometry
+from .layer_energy import LayerParts, assemble, binder_geometry, lens_geometry, thickness_modes
 
 #: Strain components rr, theta-theta, zz, rz, r-theta, theta-z and their weights in S.
 WEIGHTS = np.array([1.0, 1.0, 1.0, 0.5, 0.5, 0.5])
@@ -86,11 +86,10 @@ def _binder_strains(basis: PanelBasis, h0, d, n):
     zeta = zeta * one
     E = {"as": _strain("a", zeta, one, dz, sr, x, shape), "bs": _strain("b", zeta, one, dz, sr, x, shape),
          "ws": _strain("w", one, 0.0 * one, dz, sr, x, shape)}
-    for k in range(1, n + 1):
-        p, dp = zeta * (1.0 - zeta ** (2 * k)), 1.0 - (2 * k + 1) * zeta ** (2 * k)
+    for k, (e, de, p, dp) in enumerate(thickness_modes(zeta, n), start=1):
         E[f"A{k}"] = _strain("a", p, dp, dz, sr, x, shape)
         E[f"B{k}"] = _strain("b", p, dp, dz, sr, x, shape)
-        E[f"W{k}"] = _strain("w", 1.0 - zeta ** (2 * k), -2.0 * k * zeta ** (2 * k - 1), dz, sr, x, shape)
+        E[f"W{k}"] = _strain("w", e, de, dz, sr, x, shape)
     vol = np.pi * basis.x[:, :, None] * basis.w[:, :, None] * h * wz[None, None, :]
     return E, vol
 

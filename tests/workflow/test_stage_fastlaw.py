@@ -12,7 +12,7 @@ from bindercontact import corrected as co
 from bindercontact import interpolated as ip
 from bindercontact import normal, tangential
 from bindercontact import table_validation as tv
-from bindercontact.replication import archive, claims, io
+from bindercontact.replication import archive, claims, io, reproducibility
 from bindercontact.replication.stages import fastlaw as fl
 from bindercontact.replication.stages.fastlaw import rebuild
 from bindercontact.replication.stages.fastlaw import tables as flt
@@ -52,12 +52,18 @@ def tiny_references(problem, reference, box=BOX):
 
 
 # ----------------------------------------------------------------- tables ---
+@pytest.mark.regeneration
 def test_piece_round_trips_through_netcdf_and_is_the_package_piece(tmp_path):
+    """Through NetCDF bit for bit (the same on every machine); against the package within the
+    fast-law tables' spread over BLAS kernels (:mod:`bindercontact.replication.reproducibility`)."""
+    fresh = package_piece("normal", 16)
     ds = package_piece("normal", 16, tmp_path / "piece.nc")
     io.check_metadata(ds)
     arrays = flt.table_arrays(ds)
     assert list(arrays)[:3] == ["problem", "edges", "counts"] and arrays["counts"].dtype == np.int64
-    assert np.array_equal(arrays["coefficients"], ip.load_table("normal").pieces[16].ravel())
+    assert np.array_equal(arrays["coefficients"], flt.table_arrays(fresh)["coefficients"])
+    package = ip.load_table("normal").pieces[16].ravel()
+    assert np.abs(arrays["coefficients"] - package).max() <= reproducibility.FASTLAW_COEFFICIENT
     assert archive.is_timing(ds.build_seconds)
 
 
@@ -119,10 +125,11 @@ def slice_ds(tmp_path_factory):
     return fl.slice_dataset(*pieces, tables=CONFIG["tables"], corrected=CONFIG["corrected"])
 
 
-def test_slice_of_the_package_tables_is_rebuilt_bit_for_bit(slice_ds):
+@pytest.mark.regeneration
+def test_slice_of_the_package_tables_is_rebuilt_within_the_kernels_spread(slice_ds):
     io.check_metadata(slice_ds)
     assert slice_ds.piece.values.tolist() == [16, 16]
-    assert slice_ds.bitwise_equal.all() and float(slice_ds.max_coefficient_difference.max()) == 0.0
+    assert float(slice_ds.max_coefficient_difference.max()) <= reproducibility.FASTLAW_COEFFICIENT
     assert slice_ds.settings_agree.all(), slice_ds.attrs["settings_mismatch"]
 
 

@@ -34,7 +34,7 @@
   statement: "the committed tables and coefficients are what the solvers give with the settings they record"
   paper_value: "not in the paper"
   method: "a slice of the tables (pieces listed in the config) rebuilt from the solvers and compared coefficient by coefficient; the corrected forms listed refitted to fresh solver samples; the settings recorded in the files compared with the config"
-  tolerance: "every rebuilt coefficient within 1e-14 of the package's, the refits give the package's digits, the recorded settings equal the config's"
+  tolerance: "every rebuilt coefficient within 1e-14 of the package's (the largest spread measured over BLAS kernels, 3.4e-16, times 10, rounded up), the refits give the package's digits, the recorded settings equal the config's"
 - id: fastlaw-throughput
   stage: fastlaw
   set: cost

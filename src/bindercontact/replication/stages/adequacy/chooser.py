@@ -22,7 +22,7 @@ import numpy as np
 import xarray as xr
 
 from bindercontact import chooser, envelope, moduli
-from bindercontact.replication import claims
+from bindercontact.replication import claims, reproducibility
 
 _ONE = {"units": "1"}
 _AXES = ("h0", "nu2", "log10_ratio")
@@ -53,8 +53,9 @@ def write_envelope(ds: xr.Dataset, path, margin) -> None:
 
 
 def _package_difference(problem: str, rebuilt: xr.Dataset) -> float:
-    """Largest relative difference of the package envelope from ``rebuilt`` at the rebuilt nodes
-    (inf if a rebuilt node or grid is not the package's)."""
+    """Largest absolute difference of the package envelope from ``rebuilt`` at the rebuilt nodes
+    (inf if a rebuilt node or grid is not the package's). An envelope value is a relative
+    error, so its rounding spread is absolute (:mod:`bindercontact.replication.reproducibility`)."""
     packaged = envelope.load_table(problem)
     index = []
     for k in _AXES:
@@ -65,7 +66,7 @@ def _package_difference(problem: str, rebuilt: xr.Dataset) -> float:
         index.append(i)
     grids = all(np.array_equal(packaged[f"grid_{g}"], rebuilt.attrs[f"grid_{g}"]) for g in ("d", "nu1"))
     v = packaged["values"][np.ix_(*index)]
-    return float(np.max(np.abs(v / rebuilt["values"].values - 1.0))) if grids else np.inf
+    return float(np.max(np.abs(v - rebuilt["values"].values))) if grids else np.inf
 
 
 def envelope_validation_dataset(env_normal, env_tangential, held_normal, held_tangential, n_points,
@@ -101,8 +102,8 @@ def envelope_validation_dataset(env_normal, env_tangential, held_normal, held_ta
                                        {**_ONE, "long_name": "|C_layer/C_fem - 1| at held-out points"}),
             f"{problem}_layer_bound": (hld, layer_b, {**_ONE, "long_name": "layer bound there"}),
             f"{problem}_package_difference": ((), _package_difference(problem, env),
-                                              {**_ONE, "long_name": "max relative difference of the package "
-                                                                    "envelope from the rebuild at its nodes"}),
+                                              {**_ONE, "long_name": "max |difference| of the package envelope "
+                                                                    "from the rebuild at its nodes"}),
         }
     return xr.Dataset(out, attrs={"title": "Validation of the modelling-error envelopes", "seed": int(seed),
                                   "n_points": int(n_points)})
@@ -190,7 +191,7 @@ def judge_envelope_claims(ds: xr.Dataset, path) -> list[dict]:
         use_r, use_f = q["random_error"] / q["random_bound"], q["fem_error"] / q["fem_bound"]
         use_l = q["layer_error"] / q["layer_bound"]
         diff = float(ds[f"{problem}_package_difference"])
-        ok = bool(np.all(use_r <= 1) and np.all(use_f <= 1) and diff <= 1e-9)
+        ok = bool(np.all(use_r <= 1) and np.all(use_f <= 1) and diff <= reproducibility.ENVELOPE_VALUE)
         records.append(claims.judge(
             f"envelope-{problem}",
             {"random points": int(use_r.size), "max error/envelope, random": float(use_r.max()),
@@ -199,7 +200,8 @@ def judge_envelope_claims(ds: xr.Dataset, path) -> list[dict]:
             claims.holds(ok), path,
             f"{problem}: the reduced model's error is below the envelope at all {use_r.size} random points (at "
             f"most {use_r.max():.0%} of it) and all {use_f.size} held-out FEM points (at most {use_f.max():.0%}); "
-            f"package data equal to the rebuild to {diff:.1e}."))
+            f"package data equal to the rebuild to {diff:.1e} (absolute; tolerance "
+            f"{reproducibility.ENVELOPE_VALUE:.0e}, the spread over BLAS kernels times {reproducibility.SAFETY:g})."))
         records.append(claims.judge(
             f"layer-bound-{problem}", {"points": int(use_l.size), "max error/bound": float(use_l.max())},
             claims.holds(bool(np.all(use_l <= 1))), path,

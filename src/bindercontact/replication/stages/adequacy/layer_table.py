@@ -24,7 +24,7 @@ import xarray as xr
 
 from bindercontact import __version__, chebyshev, envelope, layer_interpolated, moduli, table_validation
 from bindercontact.layer_interpolated import AXES, Table, nu2_coordinate
-from bindercontact.replication import claims
+from bindercontact.replication import claims, reproducibility
 from bindercontact.table_build import write_table
 from bindercontact.timing import median_seconds
 
@@ -136,15 +136,15 @@ def node_grids(chunks) -> tuple[tuple, np.ndarray, np.ndarray]:
     return counts, q, np.concatenate([c.layer_bound.values for c in chunks]).reshape(counts)
 
 
-def _package_difference(table: Table, chunks) -> float:
-    """Largest |difference| of the package table's coefficients and layer bound nodes from the
-    rebuild's (inf if its node grid is not the package's)."""
+def _package_difference(table: Table, chunks) -> tuple[float, float]:
+    """Largest |difference| of the package table's Chebyshev coefficients and of its layer
+    bound nodes from the rebuild's (inf, inf if its node grid is not the package's)."""
     counts, q, b = node_grids(chunks)
     if counts != table.counts:
-        return np.inf
+        return np.inf, np.inf
     b = b[(slice(None, None, -1),) * len(counts)]
-    return float(max(np.max(np.abs(table.coef - chebyshev.coefficients(q))),
-                     np.max(np.abs(table.layer_nodes - b))))
+    return (float(np.max(np.abs(table.coef - chebyshev.coefficients(q)))),
+            float(np.max(np.abs(table.layer_nodes - b))))
 
 
 def layer_table_validation_dataset(*chunks: xr.Dataset, n_points, seed, timed_contacts, timed_repeats) -> xr.Dataset:
@@ -159,7 +159,7 @@ def layer_table_validation_dataset(*chunks: xr.Dataset, n_points, seed, timed_co
     out = {}
     for problem in ("normal", "tangential"):
         packaged = layer_interpolated.load_table(problem)
-        diff = _package_difference(packaged, [c for c in chunks if c.attrs["problem"] == problem])
+        diff_coef, diff_bound = _package_difference(packaged, [c for c in chunks if c.attrs["problem"] == problem])
         coords = random_coordinates(problem, n_points, seed)
         h0, nu2, ratio, d, nu1 = physical(problem, coords)
         t0 = time.perf_counter()
@@ -183,8 +183,10 @@ def layer_table_validation_dataset(*chunks: xr.Dataset, n_points, seed, timed_co
             f"{problem}_layer_seconds": ((), seconds, {"units": "s", "long_name": "layer model's time a point"}),
             f"{problem}_table_seconds": ((), table_seconds, {"units": "s", "long_name": "tabulated law's time a point "
                                                              f"(median of {int(timed_repeats)} calls at once)"}),
-            f"{problem}_package_difference": ((), diff, {**_ONE, "long_name": "max |coefficient difference| of "
-                                                                     "the package table from the rebuild"}),
+            f"{problem}_package_difference": ((), diff_coef, {**_ONE, "long_name": "max |coefficient difference| "
+                                                                          "of the package table from the rebuild"}),
+            f"{problem}_package_bound_difference": ((), diff_bound, {**_ONE, "long_name": "max |layer bound node "
+                                                                                "difference| from the rebuild"}),
             **{f"{problem}_{k}": (dim, np.asarray(v, float), {**_ONE, "long_name": k})
                for k, v in zip(("h0", "nu2", "ratio", "d", "nu1"), (h0, nu2, ratio, d, nu1))},
         }
@@ -200,18 +202,23 @@ def judge_layer_table_claims(ds: xr.Dataset, path) -> list[dict]:
         e1 = float(ds[f"{problem}_table_bound"])
         use_l = ds[f"{problem}_layer_bound"].values / ds[f"{problem}_layer_bound_tabulated"].values
         diff = float(ds[f"{problem}_package_difference"])
-        ok = bool(np.all(err <= e1) and np.all(use_l <= 1.0) and diff <= 1e-12)
+        diff_b = float(ds[f"{problem}_package_bound_difference"])
+        ok = bool(np.all(err <= e1) and np.all(use_l <= 1.0) and diff <= reproducibility.LAYER_TABLE_COEFFICIENT
+                  and diff_b <= reproducibility.LAYER_TABLE_BOUND)
         records.append(claims.judge(
             f"layer-table-{problem}",
             {"held-out points": int(err.size), "max |C_table/C_layer - 1|": float(err.max()), "table bound": e1,
              "max layer bound/tabulated": float(use_l.max()), "max stated bound": float(ds[f"{problem}_bound"].max()),
-             "package vs rebuild": diff},
+             "package vs rebuild": diff, "package vs rebuild, layer bound": diff_b},
             claims.holds(ok), path,
             f"{problem}: at {err.size} held-out points |C_table/C_layer - 1| <= {err.max():.1e} "
             f"({np.sum(err > e1)} above the table's bound {e1:.0e}); the layer bound at most {use_l.max():.0%} of "
             f"its tabulated value; stated bound against elasticity at most "
             f"{float(ds[f'{problem}_bound'].max()):.2%}; "
-            + (f"package coefficients equal to the rebuild to {diff:.1e}." if np.isfinite(diff) else
+            + (f"package coefficients equal to the rebuild to {diff:.1e} (tolerance "
+               f"{reproducibility.LAYER_TABLE_COEFFICIENT:.0e}), its layer bound nodes to {diff_b:.1e} (tolerance "
+               f"{reproducibility.LAYER_TABLE_BOUND:.0e}): the spread over BLAS kernels times "
+               f"{reproducibility.SAFETY:g}." if np.isfinite(diff) else
                "the package's node grid is not the rebuild's (config counts differ).")))
     rate = {p: 1.0 / float(ds[f"{p}_table_seconds"]) for p in ("normal", "tangential")}
     ratio = {p: float(ds[f"{p}_layer_seconds"] / ds[f"{p}_table_seconds"]) for p in ("normal", "tangential")}

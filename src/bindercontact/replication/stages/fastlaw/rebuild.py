@@ -80,7 +80,7 @@ def slice_dataset(*datasets, tables: dict, corrected: dict) -> xr.Dataset:
             stored = table.pieces[p].ravel()
             same_shape = fresh.shape == stored.shape
             diff = float(np.max(np.abs(fresh - stored))) if same_shape else float("inf")
-            rows.append((problem, p, fresh.size, diff, same_shape and np.array_equal(fresh, stored)))
+            rows.append((problem, p, fresh.size, diff))
     if not rows:
         raise ValueError("no rebuilt pieces (allowed: at least one piece Dataset)")
     fits = []
@@ -93,14 +93,13 @@ def slice_dataset(*datasets, tables: dict, corrected: dict) -> xr.Dataset:
     mismatch = {p: settings_mismatch(p, tables[p]) for p in ip.PROBLEMS}
     fit_mismatch = {p: fit_settings_mismatch(p, corrected[p], corrected["scan"], corrected["bound_factor"])
                     for p in ip.PROBLEMS}
-    problem, piece, size, diff, same = (np.array(v) for v in zip(*rows))
+    problem, piece, size, diff = (np.array(v) for v in zip(*rows))
     data = {
         "piece_problem": ("rebuilt", problem.astype(str), {**ONE, "long_name": "table of the rebuilt piece"}),
         "piece": ("rebuilt", piece.astype(int), {**ONE, "long_name": "index of the rebuilt piece"}),
         "piece_coefficients": ("rebuilt", size.astype(int), {**ONE, "long_name": "coefficients of the piece"}),
         "max_coefficient_difference": ("rebuilt", diff,
                                        {**ONE, "long_name": "max |rebuilt - package| over the piece's coefficients"}),
-        "bitwise_equal": ("rebuilt", same.astype(bool), {**ONE, "long_name": "rebuilt coefficients equal bit for bit"}),
         "settings_agree": ("problem", np.array([not mismatch[p] for p in ip.PROBLEMS]),
                            {**ONE, "long_name": "the table file records the config's layout, resolution and design"}),
         "fit_settings_agree": ("problem", np.array([not fit_mismatch[p] for p in ip.PROBLEMS]),

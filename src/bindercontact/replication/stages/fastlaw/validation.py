@@ -29,7 +29,7 @@ import xarray as xr
 from bindercontact import corrected as co
 from bindercontact import interpolated as ip
 from bindercontact import table_validation as tv
-from bindercontact.replication import claims
+from bindercontact.replication import claims, reproducibility
 from bindercontact.replication.stages.fastlaw.tables import ONE, design_points, point_variables
 
 LAWS = ("interpolated", "corrected")
@@ -37,8 +37,6 @@ LAWS = ("interpolated", "corrected")
 INTERPOLATED_TARGET = 1e-10
 #: The corrected closed form's target.
 CORRECTED_TARGET = 3e-3
-#: Largest |rebuilt - package| coefficient difference that counts as reproduced.
-REBUILD_TOL = 1e-14
 REGIONS = {-1: "below the table", 0: "inside the table", 1: "above the table"}
 
 
@@ -181,12 +179,13 @@ def _rebuild_claim(sl: xr.Dataset, evidence: str) -> dict:
     settings = bool(sl.settings_agree.all()) and bool(sl.fit_settings_agree.all())
     refit_same = bool(np.array_equal(sl.refit_coefficients, sl.package_coefficients)) if "refit" in sl.dims else True
     refits = [str(p) for p in sl.fit_problem.values] if "refit" in sl.dims else []
-    measured = {"max |coefficient difference|": diff, "identical pieces": int(sl.bitwise_equal.sum()),
+    measured = {"max |coefficient difference|": diff,
                 "pieces rebuilt": int(sl.sizes["rebuilt"]), "settings agree": settings,
                 "refits with the package's digits": refits if refit_same else []}
-    ok = diff <= REBUILD_TOL and settings and refit_same
+    ok = diff <= reproducibility.FASTLAW_COEFFICIENT and settings and refit_same
     detail = (f"pieces rebuilt from the solver at the recorded resolution: {pieces}; largest coefficient "
-              f"difference {diff:.2g}, {int(sl.bitwise_equal.sum())} of {int(sl.sizes['rebuilt'])} bit for bit; "
+              f"difference {diff:.2g} (tolerance {reproducibility.FASTLAW_COEFFICIENT:.0e}, the spread over BLAS "
+              f"kernels times {reproducibility.SAFETY:g}); "
               f"corrected forms refitted: {refits or 'none'} ({'same digits' if refit_same else 'digits differ'}); "
               f"settings differing from the config: tables {sl.attrs['settings_mismatch']}, "
               f"fits {sl.attrs['fit_settings_mismatch']}")
