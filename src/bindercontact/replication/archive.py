@@ -9,9 +9,12 @@ lock file actually used into ``<name>.tar.gz`` with a ``MANIFEST.json`` that hol
 * the git revision, the package version and the versions of the key dependencies.
 
 ``verify_archive`` rebuilds the pipeline from scratch in a temporary folder with the
-archived config and compares the result with the archive: NetCDF numbers within a
-stated relative tolerance (timing datasets are compared by structure only), claims
-verdicts exactly and their measured numbers within the same tolerance. A timing claim
+archived config and compares the result with the archive: NetCDF numbers and claims'
+measured numbers within the build's spread across machines
+(:mod:`bindercontact.replication.reproducibility`: ``|a - b| <= rtol |b| + atol S``, S = 1
+for dimensionless numbers and the variable's largest magnitude otherwise, the tolerance
+by stage, raised by a variable's ``reproducible_atol``), timing datasets by structure
+only, claims verdicts exactly. A timing claim
 (ledger field ``timing: true``) judges a wall time, so its numbers and its verdict depend
 on the machine and its load: it is compared by structure, and a change of its verdict is
 returned as a note beside the differences, not as one.
@@ -36,11 +39,12 @@ import numpy as np
 
 from bindercontact import __version__
 from bindercontact._files import atomic_write
+from bindercontact.replication import reproducibility
 from bindercontact.replication.io import content_hash, git_revision, read_dataset
 
 KEY_PACKAGES = ("numpy", "scipy", "xarray", "netCDF4", "matplotlib", "snakemake", "PyYAML")
 PATTERNS = ("figures/*.png", "*/*.nc", "claims/*.json", "report/*")
-RTOL = 1e-9
+RTOL = reproducibility.ARCHIVE.rtol
 
 
 def sha256(path: Path) -> str:
@@ -119,12 +123,32 @@ def make_archive(out: str | os.PathLike, results: str | os.PathLike, config: str
         shutil.rmtree(scratch, ignore_errors=True)
 
 
-def _compare_numbers(a, b, rtol: float) -> bool:
+def tolerance(stage: str | None, rtol: float, claims: bool = False) -> reproducibility.Tolerance:
+    """The comparison's (rtol, atol) for the NetCDF numbers (or, ``claims``, the claims'
+    measured numbers) of ``stage``: the stage's own
+    (:data:`~bindercontact.replication.reproducibility.ARCHIVE_BY_STAGE`) or the default,
+    never tighter than ``rtol``."""
+    default = reproducibility.ARCHIVE_CLAIMS if claims else reproducibility.ARCHIVE
+    own = reproducibility.ARCHIVE_BY_STAGE.get(stage or "", default)
+    return reproducibility.Tolerance(max(own.rtol, rtol), own.atol)
+
+
+def _stage_of(path: Path) -> str | None:
+    """The stage of a result file: the folder under ``results/`` (None elsewhere)."""
+    parts = Path(path).parts
+    return parts[parts.index("results") + 1] if "results" in parts[:-1] else None
+
+
+def _compare_numbers(a, b, tol: reproducibility.Tolerance, dimensionless: bool = True) -> bool:
+    """Equal integers, strings and shapes; floats with |a - b| <= rtol |b| + atol S
+    (S = 1 if ``dimensionless``, else the largest finite |b|); NaN equals NaN."""
     a, b = np.asarray(a), np.asarray(b)
     if a.shape != b.shape:
         return False
     if a.dtype.kind in "fc" or b.dtype.kind in "fc":
-        return bool(np.allclose(a, b, rtol=rtol, atol=0.0, equal_nan=True))
+        finite = np.abs(b[np.isfinite(b)]) if b.size else np.zeros(0)
+        scale = 1.0 if dimensionless else (float(finite.max()) if finite.size else 0.0)
+        return bool(np.allclose(a, b, rtol=tol.rtol, atol=tol.atol * scale, equal_nan=True))
     return bool(np.array_equal(a, b))
 
 
@@ -134,8 +158,10 @@ def is_timing(var) -> bool:
 
 
 def compare_netcdf(old: Path, new: Path, rtol: float) -> list[str]:
-    """Differences between two NetCDF files: variables, shapes, values (rtol)."""
+    """Differences between two NetCDF files: variables, shapes, values (:func:`tolerance`
+    of the file's stage, with ``rtol`` at least; a variable's ``reproducible_atol`` raises atol)."""
     a, b = read_dataset(old), read_dataset(new)
+    tol = tolerance(_stage_of(new), rtol)
     diffs = []
     if set(a.variables) != set(b.variables):
         diffs.append(f"{new.name}: variables differ: {sorted(set(a.variables) ^ set(b.variables))}")
@@ -145,8 +171,10 @@ def compare_netcdf(old: Path, new: Path, rtol: float) -> list[str]:
             diffs.append(f"{new.name}:{name}: dims {a[name].dims} != {b[name].dims}")
         elif is_timing(a[name]):
             continue  # wall times: compared by structure only
-        elif not _compare_numbers(a[name].values, b[name].values, rtol):
-            diffs.append(f"{new.name}:{name}: values differ beyond rtol={rtol:g}")
+        elif not _compare_numbers(a[name].values, b[name].values,
+                                  tol._replace(atol=max(tol.atol, float(a[name].attrs.get("reproducible_atol", 0)))),
+                                  dimensionless=a[name].attrs.get("units") == "1"):
+            diffs.append(f"{new.name}:{name}: values differ beyond rtol={tol.rtol:g}, atol={tol.atol:g}")
     return diffs
 
 
@@ -166,7 +194,8 @@ def _claims_by_id(path: Path) -> dict[str, dict]:
 
 
 def compare_claims(old: Path, new: Path, rtol: float) -> list[str]:
-    """Differences between two judged-claims files: verdicts exactly, numbers within rtol.
+    """Differences between two judged-claims files: verdicts exactly, numbers (dimensionless:
+    ratios and relative errors) within the :func:`tolerance` of the claim's stage.
 
     A timing claim (ledger field ``timing: true``) measures wall time: its numbers and
     its verdict depend on the machine, so it is compared by structure only (the same
@@ -184,7 +213,9 @@ def compare_claims(old: Path, new: Path, rtol: float) -> list[str]:
             diffs.append(f"{new.name}:{cid}: verdict {a[cid]['verdict']!r} -> {b[cid]['verdict']!r}")
         for key in sorted(set(fa) | set(fb)):
             va, vb = fa.get(key), fb.get(key)
-            same = (_compare_numbers(va, vb, rtol) if isinstance(va, float) and isinstance(vb, float)
+            tol = tolerance(a[cid].get("stage"), rtol, claims=True)
+            tol = tol._replace(atol=max(tol.atol, float(a[cid].get("reproducible_atol", 0))))
+            same = (_compare_numbers(va, vb, tol) if isinstance(va, float) and isinstance(vb, float)
                     else va == vb)
             if not same:
                 diffs.append(f"{new.name}:{cid}: measured {key or 'value'} {va!r} -> {vb!r}")

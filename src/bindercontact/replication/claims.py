@@ -21,7 +21,10 @@ number or a property, a figure) is an entry in ``data/claims/<stage>.yaml`` with
 ``origin``        optional, for errata: our reading of whether the slip is the
                   transcription's or the printed paper's;
 ``timing``        optional, ``true`` for a claim measured in wall-clock time (its
-                  numbers, and possibly its verdict, vary with the machine).
+                  numbers, and possibly its verdict, vary with the machine);
+``reproducible_atol``  optional: how far its measured numbers may move on another
+                  machine, for numbers at the level of rounding (an archive's
+                  comparison, :mod:`bindercontact.replication.reproducibility`).
 
 A judge reads its datasets, measures its claims and calls :func:`judge` for each,
 with the numbers only; :func:`write_claims` merges the verdicts with their

@@ -14,6 +14,8 @@
   paper_value: "not in the paper"
   method: "the same held-out points: count of errors above the table file's error_bound, with the reference's own error estimate beside it"
   tolerance: "no point above the bound (a point above it is a defect of the bound)"
+  # max error/bound of an error at the level of rounding (1e-15): moved by 2.8e-2 between BLAS kernels
+  reproducible_atol: 0.3
 - id: fastlaw-corrected-accuracy
   stage: fastlaw
   where: "library: closed_form estimate='corrected' (C1 + C2 times a five-coefficient correction)"

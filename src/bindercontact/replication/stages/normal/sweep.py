@@ -9,6 +9,7 @@ import xarray as xr
 
 from bindercontact import closed_form as cf
 from bindercontact import normal as nm
+from bindercontact.replication import reproducibility
 from bindercontact.replication.progress import Progress
 from bindercontact.replication.stages.normal.common import C_UNITS, H_SOURCES, ONE, pr_min_slope
 from bindercontact.replication.sweeps import coords as _coords
@@ -83,7 +84,8 @@ def sweep_dataset(ratios, d_values, h0_over_a: float, nu1: float, methods_resolu
         "eps_extreme": ("ratio_extreme", eps_ext, {**ONE, "long_name": "binder parameter eps at extreme E1/E2"}),
         "pr_min_slope_extreme": (("d", "ratio_extreme"), np.array(
             [[pr_min_slope(s) for s in row] for row in ext_sols]),
-            {**ONE, "long_name": "min slope of p r between nodes, units max(p r)/a, extreme E1/E2"}),
+            {**ONE, "reproducible_atol": reproducibility.FITTED_SLOPE,
+             "long_name": "min slope of p r between nodes, units max(p r)/a, extreme E1/E2"}),
         "dev_p_rigid_particle": (("d", "ratio_extreme"), lim[..., 0],
                                  {**ONE, "long_name": "max |p/p1 - 1| over nodes, p1 of eq. (17)"}),
         "dev_C_rigid_particle": (("d", "ratio_extreme"), lim[..., 1],

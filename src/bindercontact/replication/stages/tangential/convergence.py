@@ -9,8 +9,12 @@ import numpy as np
 import xarray as xr
 
 from bindercontact import tangential as T
+from bindercontact.replication import reproducibility
 from bindercontact.replication.stages.tangential.common import C_UNITS, MODELS, ONE, solve
 from bindercontact.replication.sweeps import coords as _coords
+
+#: A slope fitted to errors that reach rounding: reproducible across machines only to this.
+SLOPE = {"reproducible_atol": reproducibility.FITTED_SLOPE}
 
 
 def check_cases(cases) -> list[dict]:
@@ -95,13 +99,13 @@ def convergence_dataset(cases, levels, orders, fixed_order: int, fixed_levels: i
         "err_levels": (("model", "case", "levels"), err_L, {**ONE, "long_name": "|C/C_ref - 1|, order fixed"}),
         "unknowns_levels": (("model", "levels"), n_L, {**ONE, "long_name": "number of unknowns"}),
         "observed_order_levels": (("model", "case", "levels"), _observed_order(err_L, n_L[:, None, :]),
-                                  {**ONE, "long_name": "observed algebraic order in the number of unknowns"}),
+                                  {**ONE, **SLOPE, "long_name": "observed algebraic order in the number of unknowns"}),
         "decades_per_level": (("model", "case", "levels"), rate_L,
-                              {**ONE, "long_name": "error decades gained per added graded level"}),
+                              {**ONE, **SLOPE, "long_name": "error decades gained per added graded level"}),
         "err_order": (("model", "case", "order"), err_p, {**ONE, "long_name": "|C/C_ref - 1|, levels fixed"}),
         "unknowns_order": (("model", "order"), n_p, {**ONE, "long_name": "number of unknowns"}),
         "observed_order_order": (("model", "case", "order"), _observed_order(err_p, n_p[:, None, :]),
-                                 {**ONE, "long_name": "observed algebraic order in the number of unknowns"}),
+                                 {**ONE, **SLOPE, "long_name": "observed algebraic order in the number of unknowns"}),
         "err_modes": (("case", "modes"), err_m,
                       {**ONE, "long_name": f"scalar model |C(modes)/C({ref_modes} modes) - 1|, default mesh"}),
         "err_default": (("model", "case"), err_def,
