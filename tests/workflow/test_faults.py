@@ -10,9 +10,9 @@ import pytest
 
 from bindercontact.replication import archive, io
 
-from pipeline import DATA, SNAKEMAKE, copy_workflow, run_snakemake
+from pipeline import SNAKEMAKE, copy_workflow, run_snakemake, tiny_config
 
-TINY = DATA / "tiny_config.yaml"
+TINY = tiny_config()
 
 
 def running_job_log(results):

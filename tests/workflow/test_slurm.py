@@ -26,7 +26,7 @@ import pytest
 from bindercontact.replication import archive, io
 from bindercontact.replication.report import summary
 
-from pipeline import DATA, ROOT, copy_workflow
+from pipeline import ROOT, copy_workflow, tiny_config
 
 pytestmark = [pytest.mark.slurm, pytest.mark.timeout(3600)]
 
@@ -75,7 +75,7 @@ def cluster():
 @pytest.fixture(scope="module")
 def slurm_run(cluster, tmp_path_factory):
     """The tiny config through the SLURM executor: (workdir, snakemake output, seconds)."""
-    work = copy_workflow(tmp_path_factory.mktemp("slurm_wf"), DATA / "tiny_config.yaml")
+    work = copy_workflow(tmp_path_factory.mktemp("slurm_wf"), tiny_config())
     cmd = [sys.executable, "-m", "snakemake", "--workflow-profile", "workflow/profiles/slurm", *SITE_ARGS]
     code, out, seconds = run_guarded(cmd, work, RUN_TIMEOUT)
     assert code == 0, f"snakemake through SLURM failed (exit {code}):\n{out}"

@@ -11,7 +11,7 @@ import yaml
 
 from bindercontact.replication import claims, io
 
-from pipeline import DATA, copy_workflow, run_snakemake
+from pipeline import ROOT, TINY_OVERLAY, copy_workflow, run_snakemake, tiny_config
 
 STAGE_OUTPUTS = {
     "kernel": ["results/kernel/kernel.nc", "results/claims/claims_kernel.json", "results/figures/fig_A1.png"],
@@ -182,7 +182,7 @@ def test_lint_is_clean(tmp_path):
 
 
 def test_bad_config_rejected_before_any_job(tmp_path):
-    cfg = yaml.safe_load((DATA / "tiny_config.yaml").read_text())
+    cfg = tiny_config()
     cfg["bounds"]["d_max"] = 1.5
     bad = tmp_path / "bad.yaml"
     bad.write_text(yaml.safe_dump(cfg))
@@ -196,7 +196,7 @@ def test_bad_config_rejected_before_any_job(tmp_path):
 
 
 def test_table_layout_mismatch_rejected_before_any_job(tmp_path):
-    cfg = yaml.safe_load((DATA / "tiny_config.yaml").read_text())
+    cfg = tiny_config()
     cfg["fastlaw"]["tables"]["normal"]["edges"] = cfg["fastlaw"]["tables"]["normal"]["edges"][:-1]
     bad = tmp_path / "bad.yaml"
     bad.write_text(yaml.safe_dump(cfg))
@@ -215,3 +215,21 @@ def test_snakemake_report_has_every_figure_with_caption(tiny_run):
         assert fig in text
     for category in ("kernel: ring kernel", "hfunc: H(d)", "bounds: bounds b1, b2"):
         assert category in text
+
+
+def test_tiny_config_is_an_overlay_of_only_what_it_changes():
+    """Every value of the overlay differs from the main config's, every key it names exists
+    there (a null removes one), so a new key of the main config reaches the tiny run."""
+    main = yaml.safe_load((ROOT / "config" / "config.yaml").read_text())
+
+    def changes(base, over, where=""):
+        for key, value in over.items():
+            assert key in base, f"{where}{key} is not a key of config/config.yaml"
+            if isinstance(value, dict) and isinstance(base[key], dict):
+                yield from changes(base[key], value, f"{where}{key}.")
+            else:
+                assert value != base[key], f"{where}{key} restates the main config's value {value!r}"
+                yield f"{where}{key}"
+
+    changed = list(changes(main, yaml.safe_load(TINY_OVERLAY.read_text())))
+    assert changed and tiny_config() != main
