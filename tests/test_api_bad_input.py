@@ -16,8 +16,8 @@ from bindercontact import fem, kernels, normal, tangential
 NORMAL = dict(E1=70.0, nu1=0.2, E2=2.0, h0=0.25, d=0.25, a=1.0)
 TANGENTIAL = dict(G1=30.0, nu1=0.2, G2=1.0, h0=0.25, d=0.25, a=1.0)
 JOINT = dict(E1=70.0, nu1=0.2, G2=1.0, nu2=0.3, h0=0.25, d=0.25, a=1.0)
-CLOSED_N = dict(E1=1.0, nu1=0.2, E2=1.0, h0=0.1, d=0.2)
-CLOSED_T = dict(G1=1.0, nu1=0.2, G2=1.0, h0=0.1, d=0.2)
+CLOSED_N = dict(E1=1.0, nu1=0.2, E2=1.0, h0=0.1, d=0.2, a=1.0)
+CLOSED_T = dict(G1=1.0, nu1=0.2, G2=1.0, h0=0.1, d=0.2, a=1.0)
 BASES = (NORMAL, TANGENTIAL, JOINT, CLOSED_N, CLOSED_T)
 
 

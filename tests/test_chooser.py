@@ -14,7 +14,7 @@ H0 = np.array([1e-5, 5e-5, 1e-4, 2.5e-4])
 
 
 def test_without_nu2_the_modelling_error_is_unknown():
-    r = cl.normal(70e9, 0.2, E2, H0, 0.25, a=A)
+    r = cl.normal(70e9, 0.2, E2, h0=H0, d=0.25, a=A)
     assert not r.modelling_error_known and np.all(np.isnan(r.error)) and "unknown" in r.note
     assert np.all(r.model == "interpolated")
     np.testing.assert_allclose(r.stiffness, 1.0 / (2.0 * r.compliance))
@@ -23,18 +23,18 @@ def test_without_nu2_the_modelling_error_is_unknown():
 @pytest.mark.parametrize("law", [cl.normal, cl.tangential])
 def test_rtol_without_nu2_is_refused_naming_nu2(law):
     with pytest.raises(ValueError, match="nu2"):
-        law(1.0, 0.2, 1.0, 0.1, 0.2, rtol=0.01)
+        law(1.0, 0.2, 1.0, h0=0.1, d=0.2, a=1.0, rtol=0.01)
 
 
 @pytest.mark.parametrize("rtol", [0.0, -0.1, np.nan, np.inf])
 def test_bad_rtol_is_refused(rtol):
     with pytest.raises(ValueError, match="rtol"):
-        cl.normal(1.0, 0.2, 1.0, 0.1, 0.2, nu2=0.3, rtol=rtol)
+        cl.normal(1.0, 0.2, 1.0, h0=0.1, d=0.2, a=1.0, nu2=0.3, rtol=rtol)
 
 
 @pytest.mark.parametrize("kw, name", [({"nu2": 0.5}, "nu2"), ({"h0": -1.0}, "h0"), ({"d": 1.0}, "d")])
 def test_bad_input_names_the_value(kw, name):
-    args = {"E1": 1.0, "nu1": 0.2, "E2": 1.0, "h0": 0.1, "d": 0.2, "nu2": 0.3} | kw
+    args = {"E1": 1.0, "nu1": 0.2, "E2": 1.0, "h0": 0.1, "d": 0.2, "a": 1.0, "nu2": 0.3} | kw
     with pytest.raises(ValueError, match=name):
         cl.normal(**args)
 
@@ -43,7 +43,7 @@ def test_bad_input_names_the_value(kw, name):
 def test_served_bound_meets_rtol_and_cheaper_models_failed(law, modulus):
     second = E2 if law is cl.normal else G2
     for rtol in (0.2, 0.05, 0.01, 0.003):
-        r = law(modulus, 0.2, second, H0, 0.25, a=A, nu2=NU2, rtol=rtol)
+        r = law(modulus, 0.2, second, h0=H0, d=0.25, a=A, nu2=NU2, rtol=rtol)
         assert np.all(r.error <= rtol)
         for i, m in enumerate(r.model):
             for cheaper in cl.MODELS[:cl.MODELS.index(m)]:
@@ -61,7 +61,7 @@ def test_at_one_percent_the_tabulated_layer_model_serves_inside_the_box(law, mod
     model's bound meets it, so no ~20-40 ms layer solve is made."""
     from bindercontact import layer_interpolated as li
     second = E2 if law is cl.normal else G2
-    r = law(modulus, 0.2, second, H0, 0.25, a=A, nu2=NU2, rtol=0.01)
+    r = law(modulus, 0.2, second, h0=H0, d=0.25, a=A, nu2=NU2, rtol=0.01)
     assert np.all(r.model == "layer_interpolated") and np.all(np.isnan(r.bounds["layer"]))
     f = li.normal_compliance_with_bound if law is cl.normal else li.tangential_compliance_with_bound
     C, bound = f(modulus, 0.2, second, H0, 0.25, A, NU2)
@@ -72,13 +72,13 @@ def test_at_one_percent_the_tabulated_layer_model_serves_inside_the_box(law, mod
 def test_model_cost_rank_is_monotone_in_rtol():
     rank = []
     for rtol in (0.3, 0.1, 0.03, 0.01, 0.003):
-        r = cl.normal(70e9, 0.2, E2, H0, 0.25, a=A, nu2=NU2, rtol=rtol)
+        r = cl.normal(70e9, 0.2, E2, h0=H0, d=0.25, a=A, nu2=NU2, rtol=rtol)
         rank.append([cl.MODELS.index(m) for m in r.model])
     assert np.all(np.diff(np.array(rank), axis=0) >= 0)
 
 
 def test_broadcasting_and_shapes():
-    r = cl.tangential(29e9, [[0.1], [0.3]], G2, H0, 0.25, a=A, nu2=NU2)
+    r = cl.tangential(29e9, [[0.1], [0.3]], G2, h0=H0, d=0.25, a=A, nu2=NU2)
     assert r.compliance.shape == r.error.shape == r.model.shape == (2, H0.size)
 
 
@@ -86,7 +86,7 @@ def test_outside_the_box_only_fem_can_serve():
     # h0/a = 0.5 lies outside the layer model's validated box: the cheap bounds are unknown.
     b = ev.modelling_bound("normal", 0.5, 0.3, 10.0, 0.2, 0.2)
     assert np.isnan(b)
-    r = cl.normal(10.0, 0.2, 1.0, 0.5, 0.2, nu2=0.3)
+    r = cl.normal(10.0, 0.2, 1.0, h0=0.5, d=0.2, a=1.0, nu2=0.3)
     assert np.isnan(r.error)
 
 
@@ -119,8 +119,8 @@ def test_rtol_one_percent_is_within_one_percent_of_fem():
     from bindercontact import fem
     h0, nu2, ratio, d, nu1 = 0.2, 0.4, 0.5, 0.6, 0.3
     M2 = float(moduli.constrained_modulus(1.0, nu2))
-    r = cl.normal(ratio * M2, nu1, M2, h0, d, nu2=nu2, rtol=0.01)
-    C_fem, err = fem.normal_compliance_with_error(ratio * M2, nu1, 1.0, nu2, h0, d)
+    r = cl.normal(ratio * M2, nu1, M2, h0=h0, d=d, a=1.0, nu2=nu2, rtol=0.01, allow_fem=True)
+    C_fem, err = fem.normal_compliance_with_error(ratio * M2, nu1, 1.0, nu2, h0, d, 1.0)
     assert abs(float(r.compliance) / float(C_fem) - 1.0) <= 0.01 - float(err)
 
 

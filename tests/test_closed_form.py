@@ -101,7 +101,7 @@ def test_extreme_cases_of_the_estimates():
 )
 def test_best_estimate_lies_between_bounds(ratio, d, nu1):
     # (44) and (45): b2 < 1 < b1 puts C1 + C2 strictly between the bounds
-    args = dict(nu1=nu1, h0=0.25, d=d)
+    args = dict(nu1=nu1, h0=0.25, d=d, a=1.0)
     lo = cf.normal_compliance(ratio, E2=1.0, estimate="lower", **args)
     best = cf.normal_compliance(ratio, E2=1.0, estimate="best", **args)
     up = cf.normal_compliance(ratio, E2=1.0, estimate="upper", **args)
@@ -114,7 +114,7 @@ def test_best_estimate_lies_between_bounds(ratio, d, nu1):
 
 def test_vectorized_over_arrays():
     E1 = np.logspace(-2, 2, 5)
-    C = cf.normal_compliance(E1, 0.2, 1.0, 0.25, np.array([[0.0], [0.5]]))
+    C = cf.normal_compliance(E1, 0.2, 1.0, 0.25, np.array([[0.0], [0.5]]), a=1.0)
     assert C.shape == (2, 5)
 
 

@@ -82,8 +82,8 @@ def test_library_modules_import_no_pipeline_packages():
         "from bindercontact import (_checks, _files, _linalg, cerruti, cli, closed_form, contact_law,\n"
         "                           conventions, fem, fem_mesh, kernels, moduli, normal, normal_operators,\n"
         "                           quadrature, tangential)\n"
-        "contact_law.normal_law(70e9, 0.2, 2e9, 1e-3, 2.5e-4, 0.25, nu2=0.3)\n"
-        "contact_law.tangential_law(29e9, 0.2, 6e8, 1e-3, 2.5e-4, 0.25)\n"
+        "contact_law.normal_law(70e9, 0.2, 2e9, a=1e-3, h0=2.5e-4, d=0.25, nu2=0.3)\n"
+        "contact_law.tangential_law(29e9, 0.2, 6e8, a=1e-3, h0=2.5e-4, d=0.25)\n"
         "heavy = {'xarray', 'netCDF4', 'matplotlib', 'yaml', 'snakemake'} & {m.split('.')[0] for m in sys.modules}\n"
         "print(sorted(heavy))\n"
     )

@@ -51,8 +51,8 @@ def test_against_the_interpolated_law_on_a_dense_scan(problem):
     ratio, h0 = 10.0 ** rng.uniform(-6, 6, n), 10.0 ** rng.uniform(-3, 1, n)
     nu, d = rng.uniform(-0.99, 0.4999, n), rng.uniform(0, 0.99999, n)
     law = cf.normal_compliance if problem == "normal" else cf.tangential_compliance
-    exact = law(ratio, nu, 1.0, h0, d, estimate="interpolated")
-    assert np.abs(law(ratio, nu, 1.0, h0, d, estimate="corrected") / exact - 1).max() <= co.load_correction(
+    exact = law(ratio, nu, 1.0, h0, d, 1.0, estimate="interpolated")
+    assert np.abs(law(ratio, nu, 1.0, h0, d, 1.0, estimate="corrected") / exact - 1).max() <= co.load_correction(
         problem).error_bound
 
 
@@ -62,10 +62,10 @@ def test_exact_in_both_limits(problem):
     d = np.linspace(0, 0.999, 5)
     assert np.all(corr.factor(np.zeros(5), d) == 1.0) and np.all(corr.factor(np.ones(5), d) == 1.0)
     law = cf.normal_compliance if problem == "normal" else cf.tangential_compliance
-    assert law(1.0, 0.3, 1e150, 0.1, 0.4, estimate="corrected") == pytest.approx(
-        law(1.0, 0.3, 1e150, 0.1, 0.4, estimate="particle"), rel=1e-15)
-    assert law(1e150, 0.3, 1.0, 0.1, 0.4, estimate="corrected") == pytest.approx(
-        law(1e150, 0.3, 1.0, 0.1, 0.4, estimate="binder"), rel=1e-15)
+    assert law(1.0, 0.3, 1e150, 0.1, 0.4, 1.0, estimate="corrected") == pytest.approx(
+        law(1.0, 0.3, 1e150, 0.1, 0.4, 1.0, estimate="particle"), rel=1e-15)
+    assert law(1e150, 0.3, 1.0, 0.1, 0.4, 1.0, estimate="corrected") == pytest.approx(
+        law(1e150, 0.3, 1.0, 0.1, 0.4, 1.0, estimate="binder"), rel=1e-15)
 
 
 @settings(max_examples=50, deadline=None)
@@ -122,18 +122,18 @@ def test_bound_is_validated_and_returned():
         rec = _fit_record(problem)
         fit = rec["fit"]
         assert max(fit["max_error_held_out"], fit["max_error_scan"]) <= rec["error_bound"]
-    C, bound = co.normal_compliance_with_bound([1.0, 10.0], 0.2, 1.0, 0.1, np.zeros((3, 1)))
+    C, bound = co.normal_compliance_with_bound([1.0, 10.0], 0.2, 1.0, 0.1, np.zeros((3, 1)), a=1.0)
     assert C.shape == bound.shape == (3, 2) and np.all(bound == co.load_correction("normal").error_bound)
-    Ct, bt = co.tangential_compliance_with_bound(1.0, 0.2, 1.0, 0.1, 0.5)
+    Ct, bt = co.tangential_compliance_with_bound(1.0, 0.2, 1.0, 0.1, 0.5, a=1.0)
     assert np.ndim(Ct) == 0 and bt == co.load_correction("tangential").error_bound
 
 
 def test_matches_the_interpolated_law_more_closely_than_the_paper():
     """At the worst point of the paper's C1 + C2 (about 5 % low) the correction is within its bound."""
     E1 = np.logspace(-3, 3, 301)
-    exact = cf.normal_compliance(E1, 0.2, 1.0, 0.25, 0.999, estimate="interpolated")
-    best = cf.normal_compliance(E1, 0.2, 1.0, 0.25, 0.999, estimate="best")
-    corrected = cf.normal_compliance(E1, 0.2, 1.0, 0.25, 0.999, estimate="corrected")
+    exact = cf.normal_compliance(E1, 0.2, 1.0, 0.25, 0.999, estimate="interpolated", a=1.0)
+    best = cf.normal_compliance(E1, 0.2, 1.0, 0.25, 0.999, estimate="best", a=1.0)
+    corrected = cf.normal_compliance(E1, 0.2, 1.0, 0.25, 0.999, estimate="corrected", a=1.0)
     assert (1 - best / exact).max() > 0.04
     assert np.abs(corrected / exact - 1).max() <= co.load_correction("normal").error_bound
     assert ip.load_table("normal").error_bound < 1e-12

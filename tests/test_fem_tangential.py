@@ -79,7 +79,7 @@ def test_bonded_disc_translation_tilt_and_coupling():
 def test_rigid_particle_tends_to_simple_shear_c1x():
     """Binder alone: C/C1x - 1 vanishes linearly as h0/a -> 0 (the free edge's correction)."""
     e = {h: ft.solve(np.inf, 0.2, 1.0, 0.3, h, 0.0, grading=COARSE).compliance
-         / float(cf.binder_compliance_tangential(1.0, h, 0.0)) - 1 for h in (0.02, 0.04)}
+         / float(cf.binder_compliance_tangential(1.0, h, 0.0, a=1.0)) - 1 for h in (0.02, 0.04)}
     assert 0 < e[0.02] < e[0.04] < 0.02
     assert abs(2 * e[0.02] - e[0.04]) < 1e-3  # linear extrapolation to h0 = 0
 

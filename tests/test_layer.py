@@ -42,7 +42,7 @@ def test_halfspace_gives_the_frictionless_and_the_bonded_punch(nu1):
 def test_rigid_particle_with_nu2_zero_is_the_uniaxial_layer_exactly(modes, h0):
     # nu2 = 0, d = 0: u_z = -delta z/h, u_r = 0 is the exact solution and lies in the kinematics
     C = layer.normal_compliance(np.inf, 0.2, 1.0, 0.0, h0, 0.0, modes=modes)
-    assert C == pytest.approx(float(cf.binder_compliance_normal(2.0, h0, 0.0)), rel=1e-10)
+    assert C == pytest.approx(float(cf.binder_compliance_normal(2.0, h0, 0.0, a=1.0)), rel=1e-10)
 
 
 @pytest.mark.parametrize("nu1", [0.0, 0.2, 0.4])

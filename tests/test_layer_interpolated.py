@@ -69,9 +69,9 @@ def test_value_is_reduced_model_times_exp_q_and_scales(problem):
     q = t.q(li.table_coordinates(h0, nu2, ratio, d, nu1, t.nu2_map))
     if problem == "normal":
         M2 = moduli.constrained_modulus(1.0, nu2)
-        C_red = interpolated.normal_compliance(ratio * M2, nu1, M2, h0, d)
+        C_red = interpolated.normal_compliance(ratio * M2, nu1, M2, h0, d, a=1.0)
     else:
-        C_red = interpolated.tangential_compliance(ratio, nu1, 1.0, h0, d)
+        C_red = interpolated.tangential_compliance(ratio, nu1, 1.0, h0, d, a=1.0)
     np.testing.assert_allclose(C, C_red * np.exp(q), rtol=1e-14)
     # C a G2 depends on the dimensionless inputs only
     C2, b2 = _law(problem, h0, nu2, ratio, d, nu1, a=3e-3, G2=2e9)

@@ -263,8 +263,8 @@ def test_scaling_and_bounds(ratio, d, h0, nu1, lam):
     C = float(nm.compliance(ratio, nu1, 1.0, h0, d))
     assert float(nm.compliance(lam * ratio, nu1, lam, h0, d)) == pytest.approx(C / lam, rel=1e-12)
     assert float(nm.compliance(ratio, nu1, 1.0, lam * h0, d, a=lam)) == pytest.approx(C / lam, rel=1e-12)
-    assert cf.normal_compliance(ratio, nu1, 1.0, h0, d, estimate="lower") <= C
-    assert C <= cf.normal_compliance(ratio, nu1, 1.0, h0, d, estimate="upper")
+    assert cf.normal_compliance(ratio, nu1, 1.0, h0, d, estimate="lower", a=1.0) <= C
+    assert C <= cf.normal_compliance(ratio, nu1, 1.0, h0, d, estimate="upper", a=1.0)
 
 
 def test_operator_is_assembled_once_per_resolution():

@@ -1,8 +1,9 @@
 """Input validation, the tolerance warning and read-only arrays, shared by the public API.
 
 Every public function converts its inputs with these helpers, so that bad input
-raises :class:`ValueError` naming the parameter, the offending value and the
-allowed range, before any numerical work is done. Solvers that hold their error
+raises :class:`ValueError` naming the parameter, the offending value (in an array,
+the first offending element and its index) and the allowed range, before any
+numerical work is done. Solvers that hold their error
 estimate to a tolerance warn with :class:`ToleranceWarning` when it is exceeded, and
 cached arrays are handed out read-only (:func:`frozen`).
 """
@@ -26,9 +27,15 @@ def frozen(*arrays: np.ndarray) -> tuple[np.ndarray, ...]:
     return arrays
 
 
-def _first_bad(x: np.ndarray, bad: np.ndarray):
-    """The first offending element, as a Python number (so that messages read E1=-1.0)."""
-    return x[bad].flat[0].item()
+def _first_bad(x: np.ndarray, bad: np.ndarray) -> str:
+    """The first offending element as a Python number (so that messages read E1=-1.0), followed,
+    in an array of more than one element, by its index: ``-1.0 at index 3`` (``(2, 0)`` in 2-d)."""
+    value = repr(x[bad].flat[0].item())
+    if x.size == 1:
+        return value
+    index = np.unravel_index(np.flatnonzero(bad)[0], x.shape)
+    where = int(index[0]) if x.ndim == 1 else tuple(int(i) for i in index)
+    return f"{value} at index {where}"
 
 
 def as_float_array(name: str, value) -> np.ndarray:
@@ -41,7 +48,7 @@ def as_float_array(name: str, value) -> np.ndarray:
         raise ValueError(f"{name} is an empty array (allowed: a scalar or a non-empty array)")
     bad = ~np.isfinite(x)
     if bad.any():
-        raise ValueError(f"{name}={_first_bad(x, bad)!r} is not finite (allowed: finite reals)")
+        raise ValueError(f"{name}={_first_bad(x, bad)} is not finite (allowed: finite reals)")
     return x
 
 
@@ -55,7 +62,7 @@ def in_range(name: str, value, lo: float, hi: float, *, lo_open=False, hi_open=T
         lb = "(" if lo_open else "["
         rb = ")" if hi_open else "]"
         raise ValueError(
-            f"{name}={_first_bad(x, bad)!r} is out of range (allowed: {name} in {lb}{lo}, {hi}{rb})"
+            f"{name}={_first_bad(x, bad)} is out of range (allowed: {name} in {lb}{lo}, {hi}{rb})"
         )
     return x
 
@@ -65,7 +72,7 @@ def positive(name: str, value) -> np.ndarray:
     x = as_float_array(name, value)
     bad = x <= 0
     if bad.any():
-        raise ValueError(f"{name}={_first_bad(x, bad)!r} must be positive (allowed: {name} > 0)")
+        raise ValueError(f"{name}={_first_bad(x, bad)} must be positive (allowed: {name} > 0)")
     return x
 
 
@@ -80,7 +87,7 @@ def particle_modulus(name: str, value) -> np.ndarray:
         raise ValueError(f"{name} is an empty array (allowed: a scalar or a non-empty array)")
     bad = ~(np.isposinf(x) | (np.isfinite(x) & (x > 0)))
     if bad.any():
-        raise ValueError(f"{name}={_first_bad(x, bad)!r} is not allowed "
+        raise ValueError(f"{name}={_first_bad(x, bad)} is not allowed "
                          f"(allowed: {name} > 0, or inf for a rigid particle)")
     return x
 
@@ -90,7 +97,7 @@ def nonnegative(name: str, value) -> np.ndarray:
     x = as_float_array(name, value)
     bad = x < 0
     if bad.any():
-        raise ValueError(f"{name}={_first_bad(x, bad)!r} must be non-negative (allowed: {name} >= 0)")
+        raise ValueError(f"{name}={_first_bad(x, bad)} must be non-negative (allowed: {name} >= 0)")
     return x
 
 

@@ -14,7 +14,8 @@ that served each element. Models, cheapest first (:data:`MODELS`):
   model times a tabulated correction (:mod:`bindercontact.layer_interpolated`);
 * ``layer``: the edge-aware binder model (:mod:`bindercontact.layer`,
   :mod:`bindercontact.layer_tangential`), about 20 ms a contact;
-* ``fem``: full elasticity (:mod:`bindercontact.fem`), 0.5-7 s a contact.
+* ``fem``: full elasticity (:mod:`bindercontact.fem`), seconds a contact
+  (:data:`FEM_SECONDS`); run only with ``allow_fem=True``.
 
 Bounds (relative, dimensionless). The first three differ from the reduced model by a
 numerical error ``e_n`` known exactly per contact (``|C/C_interpolated - 1|`` plus the
@@ -30,27 +31,62 @@ tabulated layer model's and the layer's bounds are NaN (unknown) and only FEM ca
 
 Without ``nu2`` the modelling error is unknown: the interpolated law serves, ``error``
 is NaN and ``modelling_error_known`` is False; ``rtol`` then raises. With ``nu2`` and
-no ``rtol`` the interpolated law serves with its bound (NaN outside the box). Units:
-any consistent set; E1 Young's modulus, E2 the binder's constrained modulus, G1, G2
-shear moduli.
+no ``rtol`` each contact is served by the model of smallest bound among those at table
+cost (:data:`TABLE_MODELS`; in the box that is ``layer_interpolated`` nearly
+everywhere); outside the box every bound is NaN and the interpolated reduced model
+serves, with NaN.
+
+No silent FEM. Contacts that only FEM can serve (outside the box, or inside it with a
+tolerance below the layer model's bound) raise :class:`FEMRequired` naming how many
+there are, which bound of the box they exceed and the FEM cost at
+:data:`FEM_SECONDS` a contact, unless ``allow_fem=True``; then FEM runs contact by
+contact, its cost estimate and its progress printed to stderr.
+
+Geometry (``h0``, ``d``, ``a``), ``nu2``, ``rtol`` and ``allow_fem`` are keyword-only.
+Units: any consistent set; E1 Young's modulus, E2 the binder's constrained modulus,
+G1, G2 shear moduli.
 """
 
 from __future__ import annotations
 
+import sys
+import time
 from dataclasses import dataclass, field
 from functools import partial
 
 import numpy as np
 
 from . import closed_form, corrected, envelope, interpolated, layer, layer_interpolated, layer_tangential, moduli
-from ._checks import broadcast, poisson_ratio, positive, shape_parameter
+from ._checks import broadcast, flag, poisson_ratio, positive, shape_parameter
 
 #: The models, cheapest first.
 MODELS = ("closed_form", "corrected", "interpolated", "layer_interpolated", "layer", "fem")
 
 
+#: The models whose cost is that of a table look-up (no solver runs).
+TABLE_MODELS = ("closed_form", "corrected", "interpolated", "layer_interpolated")
+
+#: Wall seconds of one FEM solve with its error estimate (two meshes), one thread, cold mesh cache:
+#: the largest of four asphalt-mastic geometries of ``scripts/benchmarks/fem_cost.py`` (median 0.95 s
+#: normal, 2.2 s tangential, on a 2-core machine shared with other work).
+FEM_SECONDS = {"normal": 1.4, "tangential": 2.8}
+
+
 class ToleranceNotMet(ValueError):
     """No model, FEM included, meets the requested tolerance at some element."""
+
+
+class FEMRequired(ToleranceNotMet):
+    """Some contacts need FEM (seconds each) and ``allow_fem`` was not set.
+
+    ``count``: how many contacts; ``seconds``: the estimated FEM time for them;
+    ``outside``: per bound of the validated box (``"h0/a"``, ``"nu2"``, ``"ratio"``,
+    ``"d"``, ``"nu1"``), how many of them lie beyond it.
+    """
+
+    def __init__(self, message: str, count: int, seconds: float, outside: dict):
+        super().__init__(message)
+        self.count, self.seconds, self.outside = count, seconds, outside
 
 
 @dataclass(frozen=True)
@@ -102,7 +138,22 @@ def _rtol(rtol, nu2):
     return r
 
 
-def _choose(problem, cheap, C_int, fast_layer, ratio, nu1, nu2, h0, d, a, G2, rtol):
+def _most_accurate(values, bounds, shape) -> ChosenLaw:
+    """Each element served by the table-cost model of smallest bound; the interpolated
+    reduced model, bound NaN, where no bound is known (outside the box)."""
+    stack = np.stack([np.where(np.isnan(bounds[m]), np.inf, bounds[m]) for m in TABLE_MODELS])
+    best = np.argmin(stack, axis=0)
+    known = np.isfinite(np.min(stack, axis=0))
+    best = np.where(known, best, TABLE_MODELS.index("interpolated"))
+    C = np.choose(best, [values[m] for m in TABLE_MODELS])
+    err = np.where(known, np.choose(best, [bounds[m] for m in TABLE_MODELS]), np.nan)
+    model = np.asarray(TABLE_MODELS, dtype=object)[best]
+    note = ("no rtol: each element served by the model of smallest bound among those at table cost "
+            f"({', '.join(TABLE_MODELS)}); the interpolated reduced model, bound NaN, outside the validated box")
+    return ChosenLaw(C, 1.0 / (2.0 * C), err, model, bounds, None, True, note)
+
+
+def _choose(problem, cheap, C_int, fast_layer, ratio, nu1, nu2, h0, d, a, G2, rtol, allow_fem):
     """Shared selection: ``cheap`` maps closed_form/corrected to values, ``fast_layer()`` gives
     (C, bound) of the tabulated layer model; returns a :class:`ChosenLaw`."""
     shape = C_int[0].shape
@@ -115,34 +166,24 @@ def _choose(problem, cheap, C_int, fast_layer, ratio, nu1, nu2, h0, d, a, G2, rt
     values = {"closed_form": cheap["closed_form"], "corrected": cheap["corrected"], "interpolated": C_int[0]}
     bounds = {k: _combined(np.abs(v / C_int[0] - 1.0) + C_int[1], e_m) for k, v in values.items()}
     bounds["interpolated"] = _combined(C_int[1], e_m)
+    values["layer_interpolated"], bounds["layer_interpolated"] = (np.asarray(x) for x in fast_layer())
     if rtol is None:
-        C = C_int[0]
-        note = ("bound: the interpolated law's numerical bound plus the modelling envelope of the reduced model "
-                "(NaN outside the layer model's validated box)")
-        return ChosenLaw(C, 1.0 / (2.0 * C), bounds["interpolated"], np.full(shape, "interpolated", dtype=object),
-                         bounds, None, True, note)
+        return _most_accurate(values, bounds, shape)
     C = np.full(shape, np.nan)
     err = np.full(shape, np.nan)
     model = np.full(shape, "", dtype=object)
     open_ = np.ones(shape, bool)
-    for name in ("closed_form", "corrected", "interpolated"):
+    for name in TABLE_MODELS:
         ok = open_ & (bounds[name] <= rtol)
         C[ok], err[ok], model[ok] = values[name][ok], bounds[name][ok], name
         open_ &= ~ok
-    if open_.any():
-        C_li, b_li = (np.asarray(x) for x in fast_layer())
-        bounds["layer_interpolated"] = b_li
-        ok = open_ & (b_li <= rtol)
-        C[ok], err[ok], model[ok] = C_li[ok], b_li[ok], "layer_interpolated"
-        open_ &= ~ok
     for name in ("layer", "fem"):
         bounds[name] = np.full(shape, np.nan)
-        if name == "layer":
-            todo = open_ & envelope.in_box(h0 / a, nu2, ratio, d, nu1)
-        else:
-            todo = open_.copy()
+        todo = open_ & envelope.in_box(h0 / a, nu2, ratio, d, nu1) if name == "layer" else open_.copy()
         if not todo.any():
             continue
+        if name == "fem" and not allow_fem:
+            raise _fem_required(problem, todo, rtol, h0 / a, nu2, ratio, d, nu1)
         Cm, b = _expensive(problem, name, ratio, nu1, nu2, h0, d, a, G2, todo)
         bounds[name][todo] = b
         ok = np.zeros(shape, bool)
@@ -159,6 +200,58 @@ def _choose(problem, cheap, C_int, fast_layer, ratio, nu1, nu2, h0, d, a, G2, rt
     return ChosenLaw(C, 1.0 / (2.0 * C), err, model, bounds, rtol, True, note)
 
 
+#: The validated box's axes as :func:`_fem_required` names them (keys of :data:`bindercontact.envelope.BOX`).
+BOX_NAMES = {"h0": "h0/a", "nu2": "nu2", "ratio": "stiffness ratio", "d": "d", "nu1": "nu1"}
+
+
+def _outside_box(mask, h0_over_a, nu2, ratio, d, nu1) -> dict:
+    """Per bound of the box (``"h0/a above 0.25"``, ...): how many elements of ``mask`` lie beyond it."""
+    out = {}
+    for (key, (lo, hi)), x in zip(envelope.BOX.items(), (h0_over_a, nu2, ratio, d, nu1)):
+        x = np.asarray(x, float)[mask]
+        for side, n in (("below", int(np.sum(x < lo * (1 - envelope.SLACK)))),
+                        ("above", int(np.sum(x > hi * (1 + envelope.SLACK))))):
+            if n:
+                out[f"{BOX_NAMES[key]} {side} {lo if side == 'below' else hi:g}"] = n
+    return out
+
+
+def _fem_required(problem, mask, rtol, h0_over_a, nu2, ratio, d, nu1) -> FEMRequired:
+    """The error raised when ``mask``'s contacts need FEM and ``allow_fem`` is False."""
+    n = int(mask.sum())
+    outside = _outside_box(mask, h0_over_a, nu2, ratio, d, nu1)
+    inside = n - int(np.sum(mask & ~envelope.in_box(h0_over_a, nu2, ratio, d, nu1)))
+    where = [f"{k}: {v}" for k, v in outside.items()]
+    if inside:
+        where.append(f"inside the box, the layer model's bound above rtol: {inside}")
+    first = tuple(int(k) for k in np.unravel_index(np.flatnonzero(mask)[0], mask.shape))
+    seconds = n * FEM_SECONDS[problem]
+    ratio_name = "E1/M2" if problem == "normal" else "G1/G2"
+    box = ", ".join(f"{BOX_NAMES[k].replace('stiffness ratio', ratio_name)} in [{lo:g}, {hi:g}]"
+                    for k, (lo, hi) in envelope.BOX.items())
+    return FEMRequired(
+        f"{n} {problem} contact(s) need FEM to meet rtol={rtol:g} (first at element {first}); outside the "
+        f"validated box ({box}) only FEM has a known error: {'; '.join(where)}. FEM costs about "
+        f"{FEM_SECONDS[problem]:g} s a contact, {seconds:.3g} s for these on one thread: pass allow_fem=True to "
+        "run it, or rtol=None for the table-cost model with its bound (NaN outside the box)",
+        n, seconds, outside)
+
+
+def _fem_one_by_one(f, args, problem) -> tuple[np.ndarray, np.ndarray]:
+    """FEM at each element of the 1-d ``args``, its estimate and progress printed to stderr."""
+    n = args[0].size
+    print(f"bindercontact: {n} {problem} FEM solve(s), estimated {n * FEM_SECONDS[problem]:.3g} s "
+          f"({FEM_SECONDS[problem]:g} s each, one thread)", file=sys.stderr, flush=True)
+    C, est = np.empty(n), np.empty(n)
+    every, start = max(1, n // 20), time.perf_counter()
+    for k, i in enumerate(np.lexsort((args[5], args[4] / args[6]))):  # one geometry after another
+        C[i], est[i] = (float(x) for x in f(*(x[i] for x in args)))
+        if (k + 1) % every == 0 or k + 1 == n:
+            print(f"bindercontact: {k + 1} of {n} FEM solves, {time.perf_counter() - start:.0f} s",
+                  file=sys.stderr, flush=True)
+    return C, est
+
+
 def _expensive(problem, name, ratio, nu1, nu2, h0, d, a, G2, mask):
     """(C, bound) of the layer model or FEM at the elements of ``mask`` (1-d arrays)."""
     G1_or_E1 = ratio[mask] * (moduli.constrained_modulus(G2[mask], nu2[mask]) if problem == "normal" else G2[mask])
@@ -171,17 +264,18 @@ def _expensive(problem, name, ratio, nu1, nu2, h0, d, a, G2, mask):
     from . import fem  # the FEM packages are imported only when FEM serves
 
     f = fem.normal_compliance_with_error if problem == "normal" else fem.tangential_compliance_with_error
-    C, est = f(*args)
-    return np.asarray(C), np.asarray(est, float)
+    return _fem_one_by_one(f, args, problem)
 
 
-def normal(E1, nu1, E2, h0, d, a=1.0, nu2=None, rtol=None) -> ChosenLaw:
+def normal(E1, nu1, E2, *, h0, d, a, nu2=None, rtol=None, allow_fem=False) -> ChosenLaw:
     """Normal compliance of the joint by the cheapest model meeting ``rtol`` (module docstring).
 
     E1: particle Young's modulus; nu1 its Poisson ratio; E2: binder's CONSTRAINED
-    modulus 2 G2 (1 - nu2)/(1 - 2 nu2); h0, d, a: eq. (1); nu2: the binder's Poisson
-    ratio (None: modelling error unknown); rtol: relative tolerance (needs nu2).
-    Arguments broadcast; any consistent units.
+    modulus 2 G2 (1 - nu2)/(1 - 2 nu2); h0, d, a: eq. (1), keyword-only, no default;
+    nu2: the binder's Poisson ratio (None: modelling error unknown); rtol: relative
+    tolerance (needs nu2; None: the most accurate model at table cost); allow_fem: let
+    FEM serve the contacts that need it (else :class:`FEMRequired`). Arguments
+    broadcast; any consistent units.
     """
     rtol = _rtol(rtol, nu2)
     arrays = broadcast(E1=positive("E1", E1), nu1=poisson_ratio("nu1", nu1), E2=positive("E2", E2),
@@ -193,15 +287,16 @@ def normal(E1, nu1, E2, h0, d, a=1.0, nu2=None, rtol=None) -> ChosenLaw:
     C_int = tuple(np.asarray(x) for x in interpolated.normal_compliance_with_bound(E1, nu1, E2, h0, d, a))
     G2 = moduli.shear_from_constrained(E2, nu2_a)
     fast_layer = partial(layer_interpolated.normal_compliance_with_bound, E1, nu1, E2, h0, d, a, nu2_a)
-    return _choose("normal", cheap, C_int, fast_layer, E1 / E2, nu1, None if nu2 is None else nu2_a, h0, d, a, G2, rtol)
+    return _choose("normal", cheap, C_int, fast_layer, E1 / E2, nu1, None if nu2 is None else nu2_a, h0, d, a, G2,
+                   rtol, flag("allow_fem", allow_fem))
 
 
-def tangential(G1, nu1, G2, h0, d, a=1.0, nu2=None, rtol=None) -> ChosenLaw:
+def tangential(G1, nu1, G2, *, h0, d, a, nu2=None, rtol=None, allow_fem=False) -> ChosenLaw:
     """Tangential compliance of the joint by the cheapest model meeting ``rtol`` (module docstring).
 
     G1, G2: particle and binder shear moduli; nu1 the particle's Poisson ratio; h0, d,
-    a: eq. (1); nu2: the binder's Poisson ratio (None: modelling error unknown); rtol:
-    relative tolerance (needs nu2). Arguments broadcast; any consistent units.
+    a: eq. (1), keyword-only, no default; nu2, rtol, allow_fem as :func:`normal`.
+    Arguments broadcast; any consistent units.
     """
     rtol = _rtol(rtol, nu2)
     arrays = broadcast(G1=positive("G1", G1), nu1=poisson_ratio("nu1", nu1), G2=positive("G2", G2),
@@ -213,4 +308,4 @@ def tangential(G1, nu1, G2, h0, d, a=1.0, nu2=None, rtol=None) -> ChosenLaw:
     C_int = tuple(np.asarray(x) for x in interpolated.tangential_compliance_with_bound(G1, nu1, G2, h0, d, a))
     fast_layer = partial(layer_interpolated.tangential_compliance_with_bound, G1, nu1, G2, h0, d, a, nu2_a)
     return _choose("tangential", cheap, C_int, fast_layer, G1 / G2, nu1, None if nu2 is None else nu2_a, h0, d, a,
-                   G2, rtol)
+                   G2, rtol, flag("allow_fem", allow_fem))

@@ -222,10 +222,10 @@ def build_parser() -> argparse.ArgumentParser:
         if args.fem and args.nu2 is None:
             n.error("--fem needs --nu2, the binder's Poisson ratio (allowed: -1 < nu2 < 0.5)")
         if args.rtol is not None:
-            return _run_chosen(args, n, lambda a: contact_law.normal(a.E1, a.nu1, a.E2, a.h0, a.d, a.a, nu2=a.nu2,
-                                                                      rtol=a.rtol))
-        return _run_law(args, n, lambda a: contact_law.normal_law(a.E1, a.nu1, a.E2, a.a, a.h0, a.d, a.nu2,
-                                                                  a.fem), format_normal)
+            return _run_chosen(args, n, lambda a: contact_law.normal(a.E1, a.nu1, a.E2, h0=a.h0, d=a.d, a=a.a,
+                                                                      nu2=a.nu2, rtol=a.rtol))
+        return _run_law(args, n, lambda a: contact_law.normal_law(a.E1, a.nu1, a.E2, a=a.a, h0=a.h0, d=a.d,
+                                                                  nu2=a.nu2, with_fem=a.fem), format_normal)
 
     n.set_defaults(run=normal_run)
 
@@ -251,11 +251,12 @@ def build_parser() -> argparse.ArgumentParser:
             return _run_grains(args, t, lambda a: grain_law.tangential_grain_law(a.G1, a.nu1, a.G2, a.R, a.a,
                                                                                  a.h0, a.gap))
         if args.rtol is not None:
-            return _run_chosen(args, t, lambda a: contact_law.tangential(a.G1, a.nu1, a.G2, a.h0, a.d, a.a,
+            return _run_chosen(args, t, lambda a: contact_law.tangential(a.G1, a.nu1, a.G2, h0=a.h0, d=a.d, a=a.a,
                                                                           nu2=a.nu2, rtol=a.rtol))
         if args.nu2 is not None:
             t.error("--nu2 is used with --rtol only (the tangential law without a tolerance needs no nu2)")
-        return _run_law(args, t, lambda a: contact_law.tangential_law(a.G1, a.nu1, a.G2, a.a, a.h0, a.d, a.model),
+        return _run_law(args, t, lambda a: contact_law.tangential_law(a.G1, a.nu1, a.G2, a=a.a, h0=a.h0, d=a.d,
+                                                                          model=a.model),
                         format_tangential)
 
     t.set_defaults(run=tangential_run)

@@ -211,31 +211,31 @@ def _common(nu1, h0, d, a):
     return poisson_ratio("nu1", nu1), positive("h0", h0), shape_parameter(d), positive("a", a)
 
 
-def binder_compliance_normal(E2, h0, d, a=1.0) -> np.ndarray:
+def binder_compliance_normal(E2, h0, d, a) -> np.ndarray:
     """C1z = h0/(pi a^2 E2 X) of eq. (20): rigid particles, E2 the constrained modulus."""
     E2, h0, a = positive("E2", E2), positive("h0", h0), positive("a", a)
     return h0 / (np.pi * a**2 * E2 * X(d))
 
 
-def particle_compliance_normal(E1, nu1, a=1.0) -> np.ndarray:
+def particle_compliance_normal(E1, nu1, a) -> np.ndarray:
     """C2z = (1 - nu1^2)/(2 a E1) of eq. (24): rigid punch (binder), E1 Young's modulus."""
     E1, nu1, a = positive("E1", E1), poisson_ratio("nu1", nu1), positive("a", a)
     return (1.0 - nu1**2) / (2.0 * a * E1)
 
 
-def binder_compliance_tangential(G2, h0, d, a=1.0) -> np.ndarray:
+def binder_compliance_tangential(G2, h0, d, a) -> np.ndarray:
     """C1x = h0/(pi a^2 G2 X) of eq. (21): rigid particles, G2 the binder's shear modulus."""
     G2, h0, a = positive("G2", G2), positive("h0", h0), positive("a", a)
     return h0 / (np.pi * a**2 * G2 * X(d))
 
 
-def particle_compliance_tangential(G1, nu1, a=1.0) -> np.ndarray:
+def particle_compliance_tangential(G1, nu1, a) -> np.ndarray:
     """C2x = (2 - nu1)/(8 a G1) of eq. (25): Mindlin's bonded-punch shear, G1 shear modulus."""
     G1, nu1, a = positive("G1", G1), poisson_ratio("nu1", nu1), positive("a", a)
     return (2.0 - nu1) / (8.0 * a * G1)
 
 
-def normal_compliance(E1, nu1, E2, h0, d, a=1.0, estimate: str = "best", H_source="integral"):
+def normal_compliance(E1, nu1, E2, h0, d, a, estimate: str = "best", H_source="integral"):
     """Normal compliance delta_z/P_z in closed form.
 
     ``estimate``: ``"best"`` C1z + C2z (42); ``"upper"`` C1z + b1 C2z (31);
@@ -257,7 +257,7 @@ def normal_compliance(E1, nu1, E2, h0, d, a=1.0, estimate: str = "best", H_sourc
     return _combine(C1, C2, d, estimate, H_source, upper_factor=1.0)
 
 
-def tangential_compliance(G1, nu1, G2, h0, d, a=1.0, estimate: str = "best", H_source="integral"):
+def tangential_compliance(G1, nu1, G2, h0, d, a, estimate: str = "best", H_source="integral"):
     """Tangential compliance delta_x/P_x in closed form.
 
     ``"best"`` C1x + C2x (43); ``"upper"`` C1x + 2 b1/(2 - nu1) C2x (35);

@@ -27,7 +27,8 @@ stiffnesses in N/m). Results are frozen dataclasses of Python floats;
 
 :func:`normal` and :func:`tangential` (from :mod:`bindercontact.chooser`) are the
 vectorized law that picks, per contact, the cheapest model whose error bound against
-full elasticity meets a tolerance ``rtol``.
+full elasticity meets a tolerance ``rtol`` (FEM only with ``allow_fem=True``). Geometry
+(``a``, ``h0``, ``d``) is keyword-only everywhere here, with no default length.
 
 This module imports numpy and scipy only (and, for ``with_fem`` or a tolerance only
 FEM meets, the FEM packages).
@@ -39,9 +40,9 @@ import warnings
 from dataclasses import asdict, dataclass, replace
 
 from ._checks import ToleranceWarning, poisson_ratio, positive
-from .chooser import MODELS, ChosenLaw, ToleranceNotMet, normal, tangential
+from .chooser import MODELS, ChosenLaw, FEMRequired, ToleranceNotMet, normal, tangential
 
-__all__ = ["MODELS", "ChosenLaw", "ToleranceNotMet", "normal", "tangential", "normal_law", "tangential_law"]
+__all__ = ["MODELS", "ChosenLaw", "FEMRequired", "ToleranceNotMet", "normal", "tangential", "normal_law", "tangential_law"]
 
 
 # ---------------------------------------------------------------- results ---
@@ -245,12 +246,12 @@ def binder_moduli_from_constrained(E2, nu2) -> BinderModuli:
     return BinderModuli(shear=G2, youngs=float(moduli.youngs_modulus(G2, nu2)))
 
 
-def normal_law(E1, nu1, E2, a, h0, d, nu2=None, with_fem=False) -> NormalLaw:
+def normal_law(E1, nu1, E2, *, a, h0, d, nu2=None, with_fem=False) -> NormalLaw:
     """The normal contact law of one joint: closed forms, eq. (7), spring, modelling error.
 
-    E1 particle Young's modulus, nu1 its Poisson ratio, E2 binder constrained modulus,
-    a bond radius, h0 binder thickness on the axis, d shape parameter of eq. (1);
-    ``nu2`` the binder's Poisson ratio (optional: gives :class:`BinderModuli`);
+    E1 particle Young's modulus, nu1 its Poisson ratio, E2 binder constrained modulus;
+    keyword-only, no default: a bond radius, h0 binder thickness on the axis, d shape
+    parameter of eq. (1); ``nu2`` the binder's Poisson ratio (optional: gives :class:`BinderModuli`);
     ``with_fem`` (needs nu2) also solves the joint by
     :func:`bindercontact.fem.normal_compliance_with_error` at its default resolution
     (a second or two). The accurate solution is that of
@@ -294,11 +295,12 @@ def normal_law(E1, nu1, E2, a, h0, d, nu2=None, with_fem=False) -> NormalLaw:
     return replace(law, fem=check)
 
 
-def tangential_law(G1, nu1, G2, a, h0, d, model="vector") -> TangentialLaw:
+def tangential_law(G1, nu1, G2, *, a, h0, d, model="vector") -> TangentialLaw:
     """The tangential contact law of one joint: closed forms, eqs. (10)-(14), spring.
 
-    G1 particle shear modulus, nu1 its Poisson ratio, G2 binder shear modulus, a bond
-    radius, h0 binder thickness on the axis, d shape parameter; ``model`` of
+    G1 particle shear modulus, nu1 its Poisson ratio, G2 binder shear modulus;
+    keyword-only, no default: a bond radius, h0 binder thickness on the axis, d shape
+    parameter; ``model`` of
     :func:`bindercontact.tangential.solve` (``"vector"``: both traction components,
     the full Cerruti tensor; ``"scalar"``: eq. (12) as posed), solved at its default
     resolution; a missed tolerance is reported in ``accurate.converged``, not warned.

@@ -149,7 +149,7 @@ def load_correction(problem: str) -> Correction:
 
 
 # --------------------------------------------------------------- the laws ---
-def normal_compliance_with_bound(E1, nu1, E2, h0, d, a=1.0, correction=None):
+def normal_compliance_with_bound(E1, nu1, E2, h0, d, a, correction=None):
     """(C, bound): the corrected closed form of eq. (7)'s compliance and its validated bound.
 
     Arguments as :func:`bindercontact.closed_form.normal_compliance` (E1 Young's
@@ -164,12 +164,12 @@ def normal_compliance_with_bound(E1, nu1, E2, h0, d, a=1.0, correction=None):
     return C, np.full(np.shape(C), corr.error_bound)[()]
 
 
-def normal_compliance(E1, nu1, E2, h0, d, a=1.0):
+def normal_compliance(E1, nu1, E2, h0, d, a):
     """The corrected closed form of the normal compliance (:func:`normal_compliance_with_bound`)."""
     return normal_compliance_with_bound(E1, nu1, E2, h0, d, a)[0]
 
 
-def tangential_compliance_with_bound(G1, nu1, G2, h0, d, a=1.0, correction=None):
+def tangential_compliance_with_bound(G1, nu1, G2, h0, d, a, correction=None):
     """(C, bound): the corrected closed form of the vector model's compliance and its bound.
 
     Arguments as :func:`bindercontact.closed_form.tangential_compliance` (shear
@@ -183,7 +183,7 @@ def tangential_compliance_with_bound(G1, nu1, G2, h0, d, a=1.0, correction=None)
     return C, np.full(np.shape(C), corr.error_bound)[()]
 
 
-def tangential_compliance(G1, nu1, G2, h0, d, a=1.0):
+def tangential_compliance(G1, nu1, G2, h0, d, a):
     """The corrected closed form of the tangential compliance (:func:`tangential_compliance_with_bound`)."""
     return tangential_compliance_with_bound(G1, nu1, G2, h0, d, a)[0]
 

@@ -75,10 +75,10 @@ def reduced_and_layer(problem: str, h0, nu2, ratio, d, nu1):
     if problem == "normal":
         M2 = moduli.constrained_modulus(1.0, nu2)
         E1 = ratio * M2
-        C_red = interpolated.normal_compliance(E1, nu1, M2, h0, d)
+        C_red = interpolated.normal_compliance(E1, nu1, M2, h0, d, a=1.0)
         C, est = layer.normal_compliance_with_error(E1, nu1, 1.0, nu2, h0, d)
     elif problem == "tangential":
-        C_red = interpolated.tangential_compliance(ratio, nu1, 1.0, h0, d)
+        C_red = interpolated.tangential_compliance(ratio, nu1, 1.0, h0, d, a=1.0)
         C, est = layer_tangential.tangential_compliance_with_error(ratio, nu1, 1.0, nu2, h0, d)
     else:
         raise ValueError(f"problem={problem!r} is not one of {PROBLEMS}")

@@ -215,7 +215,7 @@ def finite_result(C, names, arrays) -> np.ndarray:
 
 
 # ---------------------------------------------------------------- the laws ---
-def normal_compliance_with_bound(E1, nu1, E2, h0, d, a=1.0, table=None):
+def normal_compliance_with_bound(E1, nu1, E2, h0, d, a, table=None):
     """(C, bound): eq. (7)'s compliance delta_z/P_z, interpolated, and its relative error bound.
 
     Arguments as :func:`bindercontact.normal.compliance` (E1 Young's modulus, E2
@@ -232,12 +232,12 @@ def normal_compliance_with_bound(E1, nu1, E2, h0, d, a=1.0, table=None):
     return C, np.full(np.shape(C), table.error_bound)[()]
 
 
-def normal_compliance(E1, nu1, E2, h0, d, a=1.0):
+def normal_compliance(E1, nu1, E2, h0, d, a):
     """Eq. (7)'s compliance, interpolated (see :func:`normal_compliance_with_bound`)."""
     return normal_compliance_with_bound(E1, nu1, E2, h0, d, a)[0]
 
 
-def tangential_compliance_with_bound(G1, nu1, G2, h0, d, a=1.0, table=None):
+def tangential_compliance_with_bound(G1, nu1, G2, h0, d, a, table=None):
     """(C, bound): the vector model's compliance delta_x/P_x, interpolated, and its bound.
 
     Arguments as :func:`bindercontact.tangential.compliance` (shear moduli G1, G2,
@@ -252,6 +252,6 @@ def tangential_compliance_with_bound(G1, nu1, G2, h0, d, a=1.0, table=None):
     return C, np.full(np.shape(C), table.error_bound)[()]
 
 
-def tangential_compliance(G1, nu1, G2, h0, d, a=1.0):
+def tangential_compliance(G1, nu1, G2, h0, d, a):
     """The vector model's compliance, interpolated (see :func:`tangential_compliance_with_bound`)."""
     return tangential_compliance_with_bound(G1, nu1, G2, h0, d, a)[0]

@@ -149,7 +149,7 @@ def test_validation_dataset_holds_points_errors_and_bounds(validation):
     assert set(validation.region.values[3:]) == {1}
     sel = validation.isel(point=slice(0, 4))
     pts = {k: sel[k].values for k in ("ratio", "h0", "d", "nu1")}
-    C = ip.normal_compliance(pts["ratio"], pts["nu1"], 1.0, pts["h0"], pts["d"])
+    C = ip.normal_compliance(pts["ratio"], pts["nu1"], 1.0, pts["h0"], pts["d"], a=1.0)
     assert np.array_equal(sel.error.sel(law="interpolated"), np.abs(C / sel.C_reference - 1))
     assert float(validation.stated_bound.sel(law="corrected", problem="tangential")) == \
         co.load_correction("tangential").error_bound

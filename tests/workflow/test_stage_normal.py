@@ -43,7 +43,7 @@ def test_sweep_dataset_is_self_describing_and_consistent(sweep):
     C = nm.compliance(sweep.ratio.values[None, :], 0.2, 1.0, 0.25, sweep.d.values[:, None])
     np.testing.assert_allclose(sweep.C.sel(scheme="accurate"), C, rtol=1e-13)
     assert bool(sweep.converged.all()) and float(sweep.error_estimate.max()) < 1e-10
-    up = cf.normal_compliance(1.0, 0.2, 1.0, 0.25, 0.5, estimate="upper", H_source="paper")
+    up = cf.normal_compliance(1.0, 0.2, 1.0, 0.25, 0.5, estimate="upper", H_source="paper", a=1.0)
     assert float(sweep.C_upper.sel(H_source="paper", d=0.5, ratio=1.0)) == pytest.approx(float(up), rel=1e-14)
 
 

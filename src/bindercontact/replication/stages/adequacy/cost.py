@@ -43,7 +43,7 @@ def cost_dataset(point, nu1, grading, target_grading, L, repeats_closed, repeats
         return fem.normal_compliance(E1, nu1, 1.0, nu2, h0, d, grading=target_grading, L=L)
 
     calls = [
-        lambda: cf.normal_compliance(E1, nu1, M2, h0, d, estimate="best"),
+        lambda: cf.normal_compliance(E1, nu1, M2, h0, d, estimate="best", a=1.0),
         lambda: normal.compliance(E1, nu1, M2, h0, d),
         lambda: fem_cold(grading),
         lambda: fem.normal_compliance_with_error(E1, nu1, 1.0, nu2, h0, d, grading=grading, L=L),

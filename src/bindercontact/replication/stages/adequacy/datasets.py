@@ -39,7 +39,7 @@ def _reduced_models(E1, nu1, M2, Y2, h0, d):
     return np.stack([
         normal.compliance(E1, nu1, M2, h0, d),
         normal.compliance(E1, nu1, Y2, h0, d),
-        cf.normal_compliance(E1, nu1, M2, h0, d, estimate="best"),
+        cf.normal_compliance(E1, nu1, M2, h0, d, estimate="best", a=1.0),
     ])
 
 
@@ -55,8 +55,8 @@ def sweep_dataset(h0, nu2, stiffness_ratio, d, nu1, grading, L) -> xr.Dataset:
     E1 = K * M2
     C_fem, C_err = fem.normal_compliance_with_error(E1, nu1, 1.0, N, H, D, grading=grading, L=L)
     C_model = _reduced_models(E1, nu1, M2, Y2, H, D)
-    C1 = cf.binder_compliance_normal(M2, H, D)
-    C2 = cf.particle_compliance_normal(E1, nu1)
+    C1 = cf.binder_compliance_normal(M2, H, D, a=1.0)
+    C2 = cf.particle_compliance_normal(E1, nu1, a=1.0)
     return fem_sweep_dataset(
         {"h0": h0, "nu2": nu2, "stiffness_ratio": stiffness_ratio, "d": d}, C_fem, C_err, C_model, COMPARED, C1, C2,
         names={"fem": "normal compliance delta/P by FEM", "model": "normal compliance by the model",
@@ -87,8 +87,8 @@ def thin_layer_dataset(nu2, h0_thin, nu1, grading, L) -> xr.Dataset:
                                            "long_name": "compliance of the binder alone (rigid particle) by FEM"}),
             "C_rigid_particle_error": (dims, err, {**ONE, "long_name": "relative error estimate of C_rigid_particle"}),
             "thin_error": (("modulus",) + dims,
-                           np.stack([C / cf.binder_compliance_normal(M2, H, 0.0) - 1.0,
-                                     C / cf.binder_compliance_normal(Y2, H, 0.0) - 1.0]),
+                           np.stack([C / cf.binder_compliance_normal(M2, H, 0.0, a=1.0) - 1.0,
+                                     C / cf.binder_compliance_normal(Y2, H, 0.0, a=1.0) - 1.0]),
                            {**ONE, "long_name": "C_rigid_particle/C1z - 1 (d = 0)"}),
             "thin_error_limit": (("modulus", "nu2"), np.stack([np.zeros(nu2.size), (Y2 / M2 - 1.0)[:, 0]]),
                                  {**ONE, "long_name": "limit of thin_error as h0/a -> 0 in uniaxial strain (5)"}),

@@ -48,10 +48,10 @@ def tangential_adequacy_dataset(h0, nu2, stiffness_ratio, d, nu1, grading, L) ->
     C_fem, C_err = fem.tangential_compliance_with_error(K, nu1, 1.0, N, H, D, grading=grading, L=L)
     C_model = np.stack([
         np.broadcast_to(tangential.compliance(K[:, :1], nu1, 1.0, H[:, :1], D[:, :1]), H.shape),
-        np.broadcast_to(cf.tangential_compliance(K, nu1, 1.0, H, D, estimate="best"), H.shape),
+        np.broadcast_to(cf.tangential_compliance(K, nu1, 1.0, H, D, estimate="best", a=1.0), H.shape),
     ])
-    C1 = cf.binder_compliance_tangential(1.0, H, D)
-    C2 = cf.particle_compliance_tangential(K, nu1)
+    C1 = cf.binder_compliance_tangential(1.0, H, D, a=1.0)
+    C2 = cf.particle_compliance_tangential(K, nu1, a=1.0)
     return fem_sweep_dataset(
         {"h0": h0, "nu2": nu2, "stiffness_ratio": stiffness_ratio, "d": d}, C_fem, C_err, C_model, COMPARED, C1, C2,
         names={"fem": "tangential compliance delta_x/T by mode-1 FEM", "model": "tangential compliance by the model",

@@ -68,8 +68,8 @@ def cost_dataset(ratio: float, d: float, h0_over_a: float, nu1: float, repeats: 
     for s in generic_steps:
         operator_run("nystrom-quad", f"levels=order={s}", lambda s=s: nm.nystrom_quad_operator.__wrapped__(s, s))
     for est in ("best", "upper", "lower"):
-        C = float(cf.normal_compliance(*args, estimate=est))
-        t = median_seconds(lambda est=est: cf.normal_compliance(*args, estimate=est), repeats)
+        C = float(cf.normal_compliance(*args, a=1.0, estimate=est))
+        t = median_seconds(lambda est=est: cf.normal_compliance(*args, a=1.0, estimate=est), repeats)
         runs.append((f"closed form ({est})", est, 0, C, t, t))
 
     family, label, unknowns, C, t_first, t_point = (np.array(v) for v in zip(*runs))

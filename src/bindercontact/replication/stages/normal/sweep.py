@@ -49,11 +49,11 @@ def sweep_dataset(ratios, d_values, h0_over_a: float, nu1: float, methods_resolu
     princ = np.array([[pr_min_slope(s) for s in row] for row in sols])
 
     R, D = ratios[None, :], d[:, None]
-    C1 = cf.binder_compliance_normal(1.0, h0, d)
-    C2 = cf.particle_compliance_normal(ratios, nu1)
-    C_best = cf.normal_compliance(R, nu1, 1.0, h0, D, estimate="best")
-    C_up = np.stack([cf.normal_compliance(R, nu1, 1.0, h0, D, estimate="upper", H_source=s) for s in H_SOURCES])
-    C_lo = cf.normal_compliance(R, nu1, 1.0, h0, D, estimate="lower")
+    C1 = cf.binder_compliance_normal(1.0, h0, d, a=1.0)
+    C2 = cf.particle_compliance_normal(ratios, nu1, a=1.0)
+    C_best = cf.normal_compliance(R, nu1, 1.0, h0, D, estimate="best", a=1.0)
+    C_up = np.stack([cf.normal_compliance(R, nu1, 1.0, h0, D, estimate="upper", H_source=s, a=1.0) for s in H_SOURCES])
+    C_lo = cf.normal_compliance(R, nu1, 1.0, h0, D, estimate="lower", a=1.0)
     C_ref = 1.0 / ratios + 1.0
 
     ext = np.asarray(extreme_ratios, dtype=float)
@@ -116,7 +116,7 @@ def _limit_deviations(sol: nm.NormalSolution, h0: float, d: float) -> tuple:
     p1 = Pz * h0 / (np.pi * h0 * (1.0 + d * r**2) * cf.X(d))
     p2 = Pz / (2.0 * np.pi) / np.sqrt((1.0 - r) * (1.0 + r))
     inner = r <= 0.9
-    C1 = float(cf.binder_compliance_normal(1.0, h0, d))
+    C1 = float(cf.binder_compliance_normal(1.0, h0, d, a=1.0))
     C2 = np.pi * h0 / (2.0 * sol.epsilon)  # C2z = (1 - nu1^2)/(2 E1) = pi h0/(2 eps) for a = E2 = 1
     return (
         float(np.max(np.abs(p / p1 - 1.0))),

@@ -88,10 +88,10 @@ def derivation_dataset(ratio: float, h0_over_a: float, d_values, nu1: float, rho
     r28 = np.empty((d.size, 2))
     r37 = np.empty((len(MODELS), d.size, 2))
     cheb = np.empty((d.size, 6))
-    C2 = float(cf.particle_compliance_tangential(ratio, nu1))
+    C2 = float(cf.particle_compliance_tangential(ratio, nu1, a=1.0))
     for i, dd in enumerate(d):
         X = float(cf.X(dd))
-        C1 = float(cf.binder_compliance_tangential(1.0, h0, dd))
+        C1 = float(cf.binder_compliance_tangential(1.0, h0, dd, a=1.0))
         pre = 4.0 * C2 * h0 / (np.pi**2 * X * (2.0 - nu1))
         for m, model in enumerate(MODELS):
             sol = solve(ratio, nu1, h0, dd, model, res)
@@ -128,7 +128,7 @@ def derivation_dataset(ratio: float, h0_over_a: float, d_values, nu1: float, rho
         "eq37_residual": (("model", "d", "form37"), r37,
                           {**ONE, "long_name": "right side of (37) / delta_x - 1 with the solved traction"}),
         "delta": ("d", cheb[:, 0], {**C_UNITS, "long_name": "delta_x per unit P_x (scalar model)"}),
-        "C1x": ("d", cf.binder_compliance_tangential(1.0, h0, d), {**C_UNITS, "long_name": "C1x, eq. (21)"}),
+        "C1x": ("d", cf.binder_compliance_tangential(1.0, h0, d, a=1.0), {**C_UNITS, "long_name": "C1x, eq. (21)"}),
         "bound34_consistent": ("d", cheb[:, 1], {**C_UNITS, "long_name": "(34) with coefficient 4/(pi^2)"}),
         "bound34_printed": ("d", cheb[:, 2], {**C_UNITS, "long_name": "(34) with the printed 8/pi"}),
         "bound35": ("d", cheb[:, 3], {**C_UNITS, "long_name": "Chebyshev on (34) with 4/pi^2: eq. (35)"}),

@@ -58,12 +58,12 @@ def sweep_dataset(ratios, d_values, h0_over_a: float, nu1: float, extreme_ratios
                        field(lambda s: qrho_min_slope(s, 0.0), sols),
                        field(lambda s: qrho_min_slope(s, 0.5 * np.pi), sols)], axis=-1)
     R, D = ratios[None, :], d[:, None]
-    C1 = cf.binder_compliance_tangential(1.0, h0, d)
-    C2 = cf.particle_compliance_tangential(ratios, nu1)
-    C_best = cf.tangential_compliance(R, nu1, 1.0, h0, D, estimate="best")
-    C_up = np.stack([cf.tangential_compliance(R, nu1, 1.0, h0, D, estimate="upper", H_source=s)
+    C1 = cf.binder_compliance_tangential(1.0, h0, d, a=1.0)
+    C2 = cf.particle_compliance_tangential(ratios, nu1, a=1.0)
+    C_best = cf.tangential_compliance(R, nu1, 1.0, h0, D, estimate="best", a=1.0)
+    C_up = np.stack([cf.tangential_compliance(R, nu1, 1.0, h0, D, estimate="upper", H_source=s, a=1.0)
                      for s in H_SOURCES])
-    C_lo = cf.tangential_compliance(R, nu1, 1.0, h0, D, estimate="lower")
+    C_lo = cf.tangential_compliance(R, nu1, 1.0, h0, D, estimate="lower", a=1.0)
     C_ref = 1.0 / ratios + 1.0
     lim = field(lambda s: _limit_deviations(s), ext_sols)
 
@@ -136,8 +136,8 @@ def _limit_deviations(sol: T.TangentialSolution) -> tuple:
     q1 = sol.h0 / (np.pi * sol.h0 * (1.0 + sol.d * r**2) * X)
     q2 = 1.0 / (2.0 * np.pi * np.sqrt((1.0 - r) * (1.0 + r)))
     inner = r <= 0.9
-    C1 = float(cf.binder_compliance_tangential(1.0, sol.h0, sol.d))
-    C2 = float(cf.particle_compliance_tangential(sol.G1, sol.nu1))
+    C1 = float(cf.binder_compliance_tangential(1.0, sol.h0, sol.d, a=1.0))
+    C2 = float(cf.particle_compliance_tangential(sol.G1, sol.nu1, a=1.0))
     higher = higher_modes(sol)
     return (abs(sol.compliance / C1 - 1.0), float(np.max(np.abs(q / q1 - 1.0))),
             abs(sol.compliance / C2 - 1.0), float(np.max(np.abs(q[inner] / q2[inner] - 1.0))),
