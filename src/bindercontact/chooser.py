@@ -200,35 +200,35 @@ def _choose(problem, cheap, C_int, fast_layer, ratio, nu1, nu2, h0, d, a, G2, rt
     return ChosenLaw(C, 1.0 / (2.0 * C), err, model, bounds, rtol, True, note)
 
 
-#: The validated box's axes as :func:`_fem_required` names them (keys of :data:`bindercontact.envelope.BOX`).
-BOX_NAMES = {"h0": "h0/a", "nu2": "nu2", "ratio": "stiffness ratio", "d": "d", "nu1": "nu1"}
+def box_names(problem: str) -> dict:
+    """The validated box's axes by name (keys of :data:`bindercontact.envelope.BOX`), the ratio E1/M2 or G1/G2."""
+    return {"h0": "h0/a", "nu2": "nu2", "ratio": "E1/M2" if problem == "normal" else "G1/G2", "d": "d", "nu1": "nu1"}
 
 
-def _outside_box(mask, h0_over_a, nu2, ratio, d, nu1) -> dict:
+def _outside_box(problem, mask, h0_over_a, nu2, ratio, d, nu1) -> dict:
     """Per bound of the box (``"h0/a above 0.25"``, ...): how many elements of ``mask`` lie beyond it."""
-    out = {}
+    out, names = {}, box_names(problem)
     for (key, (lo, hi)), x in zip(envelope.BOX.items(), (h0_over_a, nu2, ratio, d, nu1)):
         x = np.asarray(x, float)[mask]
-        for side, n in (("below", int(np.sum(x < lo * (1 - envelope.SLACK)))),
-                        ("above", int(np.sum(x > hi * (1 + envelope.SLACK))))):
+        for side, n in (("below", int(np.sum(x < lo - envelope.SLACK * abs(lo)))),
+                        ("above", int(np.sum(x > hi + envelope.SLACK * abs(hi))))):
             if n:
-                out[f"{BOX_NAMES[key]} {side} {lo if side == 'below' else hi:g}"] = n
+                out[f"{names[key]} {side} {lo if side == 'below' else hi:g}"] = n
     return out
 
 
 def _fem_required(problem, mask, rtol, h0_over_a, nu2, ratio, d, nu1) -> FEMRequired:
     """The error raised when ``mask``'s contacts need FEM and ``allow_fem`` is False."""
     n = int(mask.sum())
-    outside = _outside_box(mask, h0_over_a, nu2, ratio, d, nu1)
+    outside = _outside_box(problem, mask, h0_over_a, nu2, ratio, d, nu1)
     inside = n - int(np.sum(mask & ~envelope.in_box(h0_over_a, nu2, ratio, d, nu1)))
     where = [f"{k}: {v}" for k, v in outside.items()]
     if inside:
         where.append(f"inside the box, the layer model's bound above rtol: {inside}")
     first = tuple(int(k) for k in np.unravel_index(np.flatnonzero(mask)[0], mask.shape))
     seconds = n * FEM_SECONDS[problem]
-    ratio_name = "E1/M2" if problem == "normal" else "G1/G2"
-    box = ", ".join(f"{BOX_NAMES[k].replace('stiffness ratio', ratio_name)} in [{lo:g}, {hi:g}]"
-                    for k, (lo, hi) in envelope.BOX.items())
+    names = box_names(problem)
+    box = ", ".join(f"{names[k]} in [{lo:g}, {hi:g}]" for k, (lo, hi) in envelope.BOX.items())
     return FEMRequired(
         f"{n} {problem} contact(s) need FEM to meet rtol={rtol:g} (first at element {first}); outside the "
         f"validated box ({box}) only FEM has a known error: {'; '.join(where)}. FEM costs about "

@@ -42,7 +42,8 @@ from dataclasses import asdict, dataclass, replace
 from ._checks import ToleranceWarning, poisson_ratio, positive
 from .chooser import MODELS, ChosenLaw, FEMRequired, ToleranceNotMet, normal, tangential
 
-__all__ = ["MODELS", "ChosenLaw", "FEMRequired", "ToleranceNotMet", "normal", "tangential", "normal_law", "tangential_law"]
+__all__ = ["MODELS", "ChosenLaw", "FEMRequired", "ToleranceNotMet", "normal", "tangential", "normal_law",
+           "tangential_law"]
 
 
 # ---------------------------------------------------------------- results ---

@@ -9,9 +9,13 @@ from bindercontact.replication.stages import dem
 
 
 def test_bridge_geometry_holds_the_volume_and_the_profile():
+    """The stage's bridges are the library's (bindercontact.geometry.bridge)."""
+    from bindercontact.geometry import bridge
+
     R1, R2, gap = np.array([1.0, 1.3]), np.array([0.8, 1.0]), np.array([0.1, 0.02])
     vol = np.array([1e-3, 5e-3])
-    a, h0, d, capped = dem.bridge_geometry(R1, R2, gap, vol, d_max=0.9)
+    b = bridge(R1, R2, gap, volume=vol, d_max=0.9)
+    a, h0, d, capped = b.a, b.h0, b.d, b.capped
     R_star = R1 * R2 / (R1 + R2)
     assert np.allclose(h0, gap / 2)
     assert np.allclose(d, a**2 / (4 * R_star * h0))  # parabolic gap g + r^2/(2 R*), halved

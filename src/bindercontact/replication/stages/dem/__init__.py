@@ -35,7 +35,7 @@ CEMENT_REFERENCE = "grain"
 
 #: Each public name and the submodule that defines it, imported on first use (PEP 562).
 _EXPORTS = {
-    "bridge_geometry": "bridges", "bridges_dataset": "bridges", "packing_dataset": "bridges",
+    "bridges_dataset": "bridges", "packing_dataset": "bridges",
     "pairs_within": "bridges", "fig_dem": "figure", "cheapest_law": "judges", "judge_dem_claims": "judges",
     "load_job": "loading", "loading_dataset": "loading", "moduli": "loading", "moduli_dataset": "loading",
     "law_moduli": "loading", "bulk_shear": "cement", "cement_bridges_dataset": "cement",

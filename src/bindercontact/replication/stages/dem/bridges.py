@@ -1,19 +1,14 @@
 r"""The bonded packing: the spheres (a YADE run), the bridges, their geometry and stiffness by law.
 
-Bridge rule (stated once, applied to every pair). After compaction the radii are
-scaled by one common factor so that the smallest surface gap of the packing is
-``min_gap`` (units: the mean radius): every grain is coated, and the film at the
-closest pair keeps h0 > 0. A bridge joins every pair whose surface gap g is below
-``gap_threshold`` (same unit). Near the axis of a pair of radii R1, R2 the gap is
-g + r^2/(2 R*) with R* = R1 R2/(R1 + R2), so each particle sees the half-gap
-
-    h(r) = h0 (1 + d r^2/a^2),  h0 = g/2,  d = a^2/(4 R* h0),
-
-the paper's profile (1) for the equivalent pair of equal spheres of radius 2 R*
-(the pair is treated as symmetric about its mid-plane). The binder of one bridge,
-V = 2 pi h0 a^2 (1 + d/2), is ``binder_volume`` (units: the mean particle volume);
-a follows from V. Where that a would give d > ``d_max`` (< 1, the paper's range), a
-is capped at d = d_max and the bridge holds less binder (flag ``capped``).
+Bridge rule (applied to every pair). After compaction the radii are scaled by one
+common factor so that the smallest surface gap of the packing is ``min_gap`` (units:
+the mean radius): every grain is coated, and the film at the closest pair keeps
+h0 > 0. A bridge joins every pair whose surface gap g is below ``gap_threshold``
+(same unit). Its geometry is the library's :func:`bindercontact.geometry.bridge`
+(conventions there, eqs. (G1)-(G3)): h0 = g/2, d = a^2/(4 R* h0) with
+R* = R1 R2/(R1 + R2), a from the binder volume of one bridge, ``binder_volume``
+(units: the mean particle volume), capped at d = ``d_max`` (< 1, the paper's range;
+flag ``capped``).
 
 Stiffness by law: C = delta/P of one particle (its centroid against the mid-plane),
 so the spring between the centres is k = 1/(2 C) (N/m), normal and tangential. The laws
@@ -37,7 +32,7 @@ import xarray as xr
 from scipy.spatial import cKDTree
 
 from bindercontact import closed_form as cf
-from bindercontact import envelope, layer, layer_interpolated, layer_tangential
+from bindercontact import envelope, geometry, layer, layer_interpolated, layer_tangential
 from bindercontact.moduli import constrained_modulus, shear_modulus
 from bindercontact.replication.stages.dem import LAWS, REFERENCE
 from bindercontact.replication.stages.dem.yade_run import run_scene
@@ -90,22 +85,6 @@ def pairs_within(pos, radius, cell, gap):
     return pairs[keep, 0], pairs[keep, 1], g[keep]
 
 
-def bridge_geometry(R1, R2, gap, volume, d_max):
-    """(a, h0, d, capped) of bridges between spheres R1, R2 at surface ``gap`` holding ``volume``.
-
-    V = 2 pi h0 a^2 + pi a^4/(4 R*) (module docstring) solved for a^2; a capped at
-    d = d_max. Units: any length unit, volume in its cube.
-    """
-    R_star = R1 * R2 / (R1 + R2)
-    h0 = gap / 2.0
-    A, B = np.pi / (4.0 * R_star), 2.0 * np.pi * h0
-    a2 = 2.0 * volume / (B + np.sqrt(B**2 + 4.0 * A * volume))
-    a2_cap = d_max * 4.0 * R_star * h0
-    capped = a2 > a2_cap
-    a2 = np.minimum(a2, a2_cap)
-    return np.sqrt(a2), h0, a2 / (4.0 * R_star * h0), capped
-
-
 def _law_compliances(law, E1, nu1, G2, nu2, h0, d, a, modes_less=0):
     """(C_normal, C_tangential) of one law for all bridges (m/N); ``modes_less``: the
     layer law with that many fewer binder modes (its error estimate)."""
@@ -148,7 +127,8 @@ def bridges_dataset(packing: xr.Dataset, min_gap, gap_threshold, binder_volume, 
     r_mean = float(radius.mean())
     i, j, g = pairs_within(pos, radius, cell, gap_threshold * r_mean)
     volume = binder_volume * 4.0 / 3.0 * np.pi * np.mean(radius**3)
-    a, h0, d, capped = bridge_geometry(radius[i], radius[j], g, volume, d_max)
+    b = geometry.bridge(radius[i], radius[j], g, volume=volume, d_max=d_max)
+    a, h0, d, capped = b.a, b.h0, b.d, b.capped
     kn, ks, cost = [], [], []
     for law in LAWS:
         t0 = time.perf_counter()

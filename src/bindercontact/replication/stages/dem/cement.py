@@ -87,6 +87,7 @@ import xarray as xr
 
 from bindercontact import closed_form, dvorkin, grain_law, spheres
 from bindercontact._checks import in_range, positive
+from bindercontact.geometry import equivalent_radius
 from bindercontact.moduli import constrained_modulus, shear_modulus
 from bindercontact.replication.stages.dem import CEMENT_LAWS, CEMENT_REFERENCE
 from bindercontact.replication.stages.dem.bridges import pairs_within
@@ -95,12 +96,6 @@ from bindercontact.timing import median_seconds
 
 ONE = {"units": "1"}
 GAP = "sphere"
-
-
-def equivalent_radius(R1, R2) -> np.ndarray:
-    """R = 2 R1 R2/(R1 + R2): the equal spheres with the pair's parabolic gap r^2/R near the axis."""
-    R1, R2 = positive("R1", R1), positive("R2", R2)
-    return 2.0 * R1 * R2 / (R1 + R2)
 
 
 def lens_volume(R, a) -> np.ndarray:
