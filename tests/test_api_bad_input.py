@@ -10,15 +10,20 @@ an unexpected pass.
 import numpy as np
 import pytest
 
+from bindercontact import bond_springs, bridge, fem, kernels, normal, tangential
 from bindercontact import closed_form as cf
-from bindercontact import fem, kernels, normal, tangential
 
 NORMAL = dict(E1=70.0, nu1=0.2, E2=2.0, h0=0.25, d=0.25, a=1.0)
 TANGENTIAL = dict(G1=30.0, nu1=0.2, G2=1.0, h0=0.25, d=0.25, a=1.0)
 JOINT = dict(E1=70.0, nu1=0.2, G2=1.0, nu2=0.3, h0=0.25, d=0.25, a=1.0)
 CLOSED_N = dict(E1=1.0, nu1=0.2, E2=1.0, h0=0.1, d=0.2, a=1.0)
 CLOSED_T = dict(G1=1.0, nu1=0.2, G2=1.0, h0=0.1, d=0.2, a=1.0)
-BASES = (NORMAL, TANGENTIAL, JOINT, CLOSED_N, CLOSED_T)
+# A DEM user's bonds: three contacts, the bad entry of an array in the middle (index 1).
+BOND = dict(E1=np.array([6e10, 6e10, 6e10]), nu1=0.2, G2=np.array([3e8, 5e8, 1e9]), nu2=0.4,
+            a=np.array([2e-3, 4e-3, 8e-3]), h0=np.array([4e-5, 4e-4, 2e-3]), d=0.5)
+BRIDGE = dict(R1=np.array([2e-3, 4e-3, 8e-3]), R2=np.array([2e-3, 4e-3, 8e-3]), gap=np.array([1e-5, 2e-5, 0.0]),
+              volume=1e-10)
+BASES = (NORMAL, TANGENTIAL, JOINT, CLOSED_N, CLOSED_T, BOND, BRIDGE)
 
 
 def _same(base, value) -> bool:
@@ -135,6 +140,37 @@ TABLE = [
         "allowed: 'frictionless', 'bonded'"),
     row(fem.punch_compliance, dict(E1=np.ones(2), nu1=np.full(3, 0.2)), "E1(2,)", "nu1(3,)", "do not broadcast"),
     row(fem.constrained_modulus, dict(G=1.0, nu=0.5), "nu=", "0.5", "allowed: nu in (-1.0, 0.5)"),
+    # ---------------------------------------------------- bond_springs, bridge ----
+    row(bond_springs, BOND | dict(nu1=np.array([0.2, 0.7, 0.2])), "nu1=0.7 at index 1",
+        "allowed: nu1 in (-1.0, 0.5)"),
+    row(bond_springs, BOND | dict(nu2=np.array([0.3, 0.5, 0.4])), "nu2=0.5 at index 1",
+        "allowed: nu2 in (-1.0, 0.5)"),
+    row(bond_springs, BOND | dict(G2=np.array([3e8, -1.0, 1e9])), "G2=-1.0 at index 1", "allowed: G2 > 0"),
+    row(bond_springs, BOND | dict(E1=np.array([6e10, np.nan, 6e10])), "E1=nan at index 1", "allowed: finite reals"),
+    row(bond_springs, BOND | dict(h0=np.array([4e-5, 0.0, 2e-3])), "h0=0.0 at index 1", "allowed: h0 > 0"),
+    row(bond_springs, BOND | dict(a=np.array([[2e-3, 4e-3], [np.inf, 8e-3]])), "a=inf at index (1, 0)",
+        "allowed: finite reals"),
+    row(bond_springs, BOND | dict(d=np.array([0.5, 1.0, 0.5])), "d=1.0 at index 1", "allowed: d in [0.0, 1.0)"),
+    row(bond_springs, BOND | dict(rtol=0.0), "rtol=", "0.0", "positive finite"),
+    row(bond_springs, BOND | dict(d=None), "exactly one of d=", "or R=", "d=None, R=None"),
+    row(bond_springs, BOND | dict(R=5e-3), "exactly one of d=", "or R="),
+    row(bond_springs, BOND | dict(d=None, R=np.array([5e-3, 1e-3, 1e-2]), rtol=None), "a=0.004 at index 1",
+        "allowed: 0 < a <= R = 0.001"),
+    row(bond_springs, BOND | dict(d=None, R=5e-3, h0=np.array([0.0, -1e-4, 0.0]), rtol=None),
+        "h0=-0.0001 at index 1", "allowed: h0 >= 0"),
+    row(bond_springs, BOND | dict(d=None, R=5e-3), "rtol=0.01 is not allowed with R=", "allowed: rtol=None"),
+    row(bond_springs, BOND | dict(G2=np.ones(2)), "G2(2,)", "do not broadcast"),
+    row(bond_springs, BOND | dict(allow_fem="yes"), "allow_fem=", "'yes'", "allowed: True or False"),
+    row(bridge, BRIDGE | dict(gap=np.array([1e-5, -1e-6, 0.0])), "gap=-1e-06 at index 1", "allowed: gap >= 0"),
+    row(bridge, BRIDGE | dict(R1=np.array([2e-3, 0.0, 8e-3])), "R1=0.0 at index 1", "allowed: R1 > 0"),
+    row(bridge, BRIDGE | dict(volume=np.array([1e-10, np.nan, 1e-10])), "volume=nan at index 1",
+        "allowed: finite reals"),
+    row(bridge, BRIDGE | dict(volume=None), "exactly one of volume=", "or a=", "volume=None, a=None"),
+    row(bridge, BRIDGE | dict(a=1e-3), "exactly one of volume=", "or a="),
+    row(bridge, BRIDGE | dict(volume=None, a=np.array([1e-3, 5e-3, 1e-3])), "a=0.005 at index 1",
+        "allowed: a <= R_eq", "0.004"),
+    row(bridge, BRIDGE | dict(d_max=-0.5), "d_max=", "-0.5", "allowed: d_max > 0"),
+    row(bridge, BRIDGE | dict(R2=np.ones(2)), "R2(2,)", "do not broadcast"),
 ]
 
 

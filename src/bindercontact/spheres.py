@@ -220,7 +220,7 @@ def half_gap(r, R, h0=0.0, gap: str = "sphere") -> np.ndarray:
     r, R, h0 = broadcast(r=nonnegative("r", r), R=positive("R", R), h0=nonnegative("h0", h0))
     beyond = r > R
     if beyond.any():
-        raise ValueError(f"r={float(r[beyond].flat[0])!r} is out of range "
+        raise ValueError(f"r={_beyond(r, beyond)} is out of range "
                          f"(allowed: 0 <= r <= R = {float(R[beyond].flat[0])!r})")
     if gap == "parabolic":
         return h0 + r * r / (2.0 * R)
@@ -233,9 +233,17 @@ def _geometry(R, a, h0, gap):
     R, a, h0 = broadcast(R=R, a=a, h0=h0)
     beyond = a > R
     if beyond.any():
-        raise ValueError(f"a={float(a[beyond].flat[0])!r} is out of range "
-                         f"(allowed: 0 < a <= R = {float(R[beyond].flat[0])!r})")
+        raise ValueError(f"a={_beyond(a, beyond)} is out of range (allowed: 0 < a <= R = {float(R[beyond].flat[0])!r})")
     return R, a, h0
+
+
+def _beyond(x, bad) -> str:
+    """The first element of ``x`` where ``bad``, with its index in an array of more than one element."""
+    value = repr(float(x[bad].flat[0]))
+    if x.size == 1:
+        return value
+    index = np.unravel_index(np.flatnonzero(bad)[0], x.shape)
+    return f"{value} at index {int(index[0]) if x.ndim == 1 else tuple(int(i) for i in index)}"
 
 
 def shape_parameter(R, a, h0) -> np.ndarray:

@@ -50,7 +50,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from . import chooser, moduli, spheres
-from ._checks import ToleranceWarning, broadcast, poisson_ratio, positive
+from ._checks import ToleranceWarning, as_float_array, broadcast, poisson_ratio, positive
 
 __all__ = ["BondSprings", "bond_springs"]
 
@@ -134,6 +134,9 @@ def bond_springs(E1, nu1, *, G2, nu2, a, h0, d=None, R=None, rtol=0.01, allow_fe
                          f"grains' radius: the sphere gap, h0 >= 0); got d={d!r}, R={R!r}")
     E1, nu1 = positive("E1", E1), poisson_ratio("nu1", nu1)
     G2, nu2 = positive("G2", G2), poisson_ratio("nu2", nu2)
+    shape = {"d": d} if R is None else {"R": R}  # the names of the inputs, in any shape clash
+    broadcast(E1=E1, nu1=nu1, G2=G2, nu2=nu2, **{k: as_float_array(k, v) for k, v in (("a", a), ("h0", h0),
+                                                                                      *shape.items())})
     G1, M2 = moduli.shear_modulus(E1, nu1), moduli.constrained_modulus(G2, nu2)
     if d is not None:
         return _profile_springs(E1, nu1, G1, G2, M2, nu2, a, h0, d, rtol, allow_fem)
