@@ -59,7 +59,7 @@ envelope-tables: $(STAMP)
 $(STAMP): pyproject.toml requirements.lock
 	test -x $(BIN)/python || $(PYTHON) -m venv $(VENV)
 	$(BIN)/python -m pip install --quiet --upgrade pip
-	$(BIN)/python -m pip install --quiet -c requirements.lock -e ".[workflow,test,rockphysics]"
+	$(BIN)/python -m pip install --quiet -c requirements.lock -e ".[fem,workflow,test,rockphysics]"
 	$(BIN)/python -c "import gmsh" 2>/dev/null || $(MAKE) gmsh-system-libraries
 	command -v chromium >/dev/null || $(MAKE) chromium
 	command -v yade >/dev/null || $(MAKE) yade

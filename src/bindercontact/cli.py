@@ -11,6 +11,8 @@
                 accurate solution of eqs. (10)-(14), the interpolated and corrected
                 laws of the vector model with their error bounds, and the spring
                 stiffness; ``--nu2 NU2 --rtol RTOL`` as for ``normal``.
+``springs``     the springs kn, ks of many bonds, one a row of a CSV file, with their
+                error bounds and models (:mod:`bindercontact.cli_springs`).
 ``verify ARCHIVE``  rebuild from scratch in a temporary folder and compare with an
 archive's MANIFEST; prints every difference and exits 1 if there is any (a
 changed verdict of a timing claim, a wall time, is printed as a note).
@@ -28,7 +30,7 @@ import sys
 import textwrap
 from pathlib import Path
 
-from . import contact_law, grain_law
+from . import cli_springs, contact_law, grain_law
 from .cli_chosen import format_chosen
 from .cli_grains import GAP_TEXT, GRAIN_KEYS, format_grains
 from .cli_laws import NORMAL_KEYS, TANGENTIAL_KEYS, TANGENTIAL_MODELS, UNITS, format_normal, format_tangential
@@ -260,6 +262,8 @@ def build_parser() -> argparse.ArgumentParser:
                         format_tangential)
 
     t.set_defaults(run=tangential_run)
+
+    cli_springs.add_parser(sub, _real)
 
     v = sub.add_parser("verify", help="rebuild from scratch and compare with an archive")
     v.add_argument("archive", type=Path, help="results/archive/NAME.tar.gz")
