@@ -72,7 +72,15 @@ import numpy as np
 import scipy.sparse.linalg as spl
 
 from ._checks import as_float_array, broadcast, choice, particle_modulus, poisson_ratio, positive, shape_parameter
-from .fem_mesh import JointMesh, MaterialSystem, Resolution, assemble_material_system, build_mesh, resolution_from
+from .fem_mesh import (
+    JointMesh,
+    MaterialSystem,
+    Resolution,
+    assemble_material_system,
+    build_mesh,
+    require_packages,
+    resolution_from,
+)
 from .fem_tangential import tangential_compliance as tangential_compliance
 from .fem_tangential import tangential_compliance_with_error as tangential_compliance_with_error
 from .moduli import constrained_modulus as constrained_modulus
@@ -302,6 +310,7 @@ def solve(E1, nu1, G2, nu2, h0, d, a=1.0, **resolution) -> FEMSolution:
     radius. Scalars only (see :func:`normal_compliance` for arrays). The returned
     compliance is delta/P in the units of the inputs; fields are in units of a and G2.
     """
+    require_packages()
     E1 = _one("E1", particle_modulus("E1", E1))
     nu1, nu2 = _one("nu1", poisson_ratio("nu1", nu1)), _one("nu2", poisson_ratio("nu2", nu2))
     G2, h0, a = _one("G2", positive("G2", G2)), _one("h0", positive("h0", h0)), _one("a", positive("a", a))
@@ -323,6 +332,7 @@ def solve_punch(E1, nu1, a=1.0, interface="frictionless", **resolution) -> FEMSo
     (1 - nu1^2)/(2 a E1)) or ``"bonded"`` (no slip; Mossakovskii). Fields in units of
     a and G1.
     """
+    require_packages()
     E1, nu1 = _one("E1", positive("E1", E1)), _one("nu1", poisson_ratio("nu1", nu1))
     a = _one("a", positive("a", a))
     choice("interface", interface, INTERFACES)

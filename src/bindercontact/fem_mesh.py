@@ -61,6 +61,20 @@ class JointMesh:
     z_surface: float  # height of the particle's free plane (load point of the far field)
 
 
+#: The packages of FEM (the ``fem`` extra), by import name and distribution name.
+PACKAGES = {"gmsh": "gmsh", "skfem": "scikit-fem"}
+
+
+def require_packages() -> None:
+    """Raise ModuleNotFoundError naming the ``fem`` extra if gmsh or scikit-fem is not installed."""
+    import importlib.util
+
+    missing = [dist for name, dist in PACKAGES.items() if importlib.util.find_spec(name) is None]
+    if missing:
+        raise ModuleNotFoundError(f"FEM needs {' and '.join(missing)}, not installed: pip install "
+                                  "'bindercontact[fem]' (the contact law without FEM needs numpy and scipy only)")
+
+
 def build_mesh(h0: float, d: float, res: Resolution, binder: bool, particle: bool) -> JointMesh:
     """Mesh the joint (units of a) with gmsh: quadratic triangles, graded to (1, h(1)).
 

@@ -90,7 +90,15 @@ import numpy as np
 import scipy.sparse.linalg as spl
 
 from ._checks import broadcast, choice, particle_modulus, poisson_ratio, positive, shape_parameter
-from .fem_mesh import JointMesh, MaterialSystem, Resolution, assemble_material_system, build_mesh, resolution_from
+from .fem_mesh import (
+    JointMesh,
+    MaterialSystem,
+    Resolution,
+    assemble_material_system,
+    build_mesh,
+    require_packages,
+    resolution_from,
+)
 from .moduli import lame_lambda
 
 DISC_INTERFACES = ("bonded", "frictionless")
@@ -288,6 +296,7 @@ def _solve_balanced(system, K, fixed, nu1, z0):
 def solve(G1, nu1, G2, nu2, h0, d, a=1.0, **resolution) -> TangentialFEMSolution:
     """Tangential FEM of one joint (scalars): G1, nu1 the particle's shear modulus (``np.inf``:
     rigid particle) and Poisson ratio, G2, nu2 the binder's, h0, d, a as eq. (1)."""
+    require_packages()
     G1 = float(particle_modulus("G1", G1))
     nu1, nu2 = float(poisson_ratio("nu1", nu1)), float(poisson_ratio("nu2", nu2))
     G2, h0, a = float(positive("G2", G2)), float(positive("h0", h0)), float(positive("a", a))
@@ -326,6 +335,7 @@ def solve_disc(nu, interface="bonded", **resolution) -> np.ndarray:
     ``"frictionless"`` (Mindlin: sigma_zz = 0 under the disc, tilt free): the 1x1 translation
     compliance, exactly (2 - nu)/8. The mesh is the normal FEM's punch mesh.
     """
+    require_packages()
     nu = float(poisson_ratio("nu", nu))
     choice("interface", interface, DISC_INTERFACES)
     res = resolution_from(**resolution)
