@@ -149,3 +149,18 @@ def test_layer_model_is_continuous_at_d_zero():
     C0 = layer.normal_compliance(*args, 0.0, 1e-3)
     for d in (1e-12, 5.5e-282):
         assert abs(layer.normal_compliance(*args, d, 1e-3) / C0 - 1) < 1e-6
+
+
+def test_the_face_imports_no_pipeline_or_fem_package():
+    """import bindercontact and bond_springs on arrays: numpy and scipy only (the core dependencies)."""
+    import subprocess
+    import sys
+
+    code = ("import sys, numpy as np\n"
+            "from bindercontact import bond_springs, bridge\n"
+            "b = bridge(np.full(2, 2e-3), np.array([2e-3, 4e-3]), 4e-5, volume=6e-12)\n"
+            "bond_springs(6e10, 0.2, G2=5e8, nu2=0.4, a=b.a, h0=b.h0, d=b.d)\n"
+            "heavy = {'xarray', 'netCDF4', 'matplotlib', 'yaml', 'snakemake', 'gmsh', 'skfem', 'jinja2'}\n"
+            "print(sorted(heavy & {m.split('.')[0] for m in sys.modules}))\n")
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout
+    assert out.strip() == "[]"

@@ -154,7 +154,7 @@ def _run_grains(args, parser, compute) -> int:
 def _run_law(args, parser, compute, fmt) -> int:
     try:
         law = {"command": args.command, **compute(args).as_dict()}
-    except (ValueError, ModuleNotFoundError) as exc:
+    except (ValueError, ImportError) as exc:  # ImportError: an optional package (fem, rockphysics extras)
         parser.exit(2, f"{parser.prog}: error: {_plain(str(exc))}\n")
     if args.json:
         law["units"] = UNITS[args.units]
