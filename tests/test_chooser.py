@@ -140,3 +140,31 @@ def test_cli_rtol_without_nu2_is_refused(command, moduli_args, capsys):
     with pytest.raises(SystemExit) as exc:
         cli.main([command, *moduli_args, "--nu1", "0.2", "--a", "1", "--h0", "0.1", "--d", "0.2", "--rtol", "0.01"])
     assert exc.value.code == 2 and "--nu2" in capsys.readouterr().err
+
+
+JOINT_OUTSIDE = ["--E1", "70e9", "--nu1", "0.2", "--E2", "2e9", "--a", "1e-3", "--h0", "4e-4", "--d", "0.25",
+                 "--nu2", "0.3", "--rtol", "0.01"]  # h0/a = 0.4: outside the validated box
+
+
+def test_cli_outside_the_box_refuses_fem_without_allow_fem(capsys):
+    from bindercontact import cli
+    with pytest.raises(SystemExit) as exc:
+        cli.main(["normal", *JOINT_OUTSIDE])
+    err = capsys.readouterr().err
+    assert exc.value.code == 2 and "1 normal contact(s) need FEM" in err and "h0/a above 0.25: 1" in err
+    assert "--allow-fem" in err
+
+
+def test_cli_allow_fem_runs_it_with_its_estimate_on_stderr(capsys):
+    from bindercontact import cli
+    assert cli.main(["normal", *JOINT_OUTSIDE, "--allow-fem"]) == 0
+    out, err = capsys.readouterr()
+    assert "served by: fem" in out
+    assert "1 normal FEM solve(s), estimated" in err and "1 of 1 FEM solves" in err
+
+
+def test_allow_fem_without_rtol_is_refused(capsys):
+    from bindercontact import cli
+    with pytest.raises(SystemExit) as exc:
+        cli.main(["normal", *JOINT_OUTSIDE[:-2], "--allow-fem"])
+    assert exc.value.code == 2 and "--allow-fem is used with --rtol only" in capsys.readouterr().err

@@ -225,12 +225,13 @@ def _fem_required(problem, mask, rtol, h0_over_a, nu2, ratio, d, nu1) -> FEMRequ
     where = [f"{k}: {v}" for k, v in outside.items()]
     if inside:
         where.append(f"inside the box, the layer model's bound above rtol: {inside}")
-    first = tuple(int(k) for k in np.unravel_index(np.flatnonzero(mask)[0], mask.shape))
+    first = "" if mask.ndim == 0 else \
+        f" (first at element {tuple(int(k) for k in np.unravel_index(np.flatnonzero(mask)[0], mask.shape))})"
     seconds = n * FEM_SECONDS[problem]
     names = box_names(problem)
     box = ", ".join(f"{names[k]} in [{lo:g}, {hi:g}]" for k, (lo, hi) in envelope.BOX.items())
     return FEMRequired(
-        f"{n} {problem} contact(s) need FEM to meet rtol={rtol:g} (first at element {first}); outside the "
+        f"{n} {problem} contact(s) need FEM to meet rtol={rtol:g}{first}; outside the "
         f"validated box ({box}) only FEM has a known error: {'; '.join(where)}. FEM costs about "
         f"{FEM_SECONDS[problem]:g} s a contact, {seconds:.3g} s for these on one thread: pass allow_fem=True to "
         "run it, or rtol=None for the table-cost model with its bound (NaN outside the box)",

@@ -31,6 +31,7 @@ import textwrap
 from pathlib import Path
 
 from . import cli_springs, contact_law, grain_law
+from .chooser import FEMRequired
 from .cli_chosen import format_chosen
 from .cli_grains import GAP_TEXT, GRAIN_KEYS, format_grains
 from .cli_laws import NORMAL_KEYS, TANGENTIAL_KEYS, TANGENTIAL_MODELS, UNITS, format_normal, format_tangential
@@ -155,7 +156,8 @@ def _run_law(args, parser, compute, fmt) -> int:
     try:
         law = {"command": args.command, **compute(args).as_dict()}
     except (ValueError, ImportError) as exc:  # ImportError: an optional package (fem, rockphysics extras)
-        parser.exit(2, f"{parser.prog}: error: {_plain(str(exc))}\n")
+        hint = " (on the command line: --allow-fem)" if isinstance(exc, FEMRequired) else ""
+        parser.exit(2, f"{parser.prog}: error: {_plain(str(exc))}{hint}\n")
     if args.json:
         law["units"] = UNITS[args.units]
         print(json.dumps(law, indent=2))
@@ -167,7 +169,15 @@ def _run_law(args, parser, compute, fmt) -> int:
 def _rtol_argument(p) -> None:
     p.add_argument("--rtol", type=_real, default=None, metavar="RTOL",
                    help="serve the cheapest model (closed form, corrected, interpolated, edge-aware binder model, "
-                        "FEM) whose relative error bound against full elasticity is <= RTOL; needs --nu2")
+                        "FEM with --allow-fem) whose relative error bound against full elasticity is <= RTOL; "
+                        "needs --nu2")
+    p.add_argument("--allow-fem", action="store_true",
+                   help="with --rtol: let FEM (seconds) serve where no cheaper model meets RTOL")
+
+
+def _allow_fem_needs_rtol(args, parser) -> None:
+    if args.allow_fem and args.rtol is None:
+        parser.error("--allow-fem is used with --rtol only (it lets FEM serve where no cheaper model meets RTOL)")
 
 
 def _run_chosen(args, parser, compute) -> int:
@@ -218,14 +228,17 @@ def build_parser() -> argparse.ArgumentParser:
     _rtol_argument(n)
 
     def normal_run(args):
-        if _geometry(args, n, {"--nu2": args.nu2 is not None, "--fem": args.fem, "--rtol": args.rtol is not None}):
+        if _geometry(args, n, {"--nu2": args.nu2 is not None, "--fem": args.fem, "--rtol": args.rtol is not None,
+                               "--allow-fem": args.allow_fem}):
             return _run_grains(args, n, lambda a: grain_law.normal_grain_law(a.E1, a.nu1, a.E2, a.R, a.a, a.h0,
                                                                              a.gap))
         if args.fem and args.nu2 is None:
             n.error("--fem needs --nu2, the binder's Poisson ratio (allowed: -1 < nu2 < 0.5)")
+        _allow_fem_needs_rtol(args, n)
         if args.rtol is not None:
             return _run_chosen(args, n, lambda a: contact_law.normal(a.E1, a.nu1, a.E2, h0=a.h0, d=a.d, a=a.a,
-                                                                      nu2=a.nu2, rtol=a.rtol))
+                                                                      nu2=a.nu2, rtol=a.rtol,
+                                                                      allow_fem=a.allow_fem))
         return _run_law(args, n, lambda a: contact_law.normal_law(a.E1, a.nu1, a.E2, a=a.a, h0=a.h0, d=a.d,
                                                                   nu2=a.nu2, with_fem=a.fem), format_normal)
 
@@ -248,13 +261,15 @@ def build_parser() -> argparse.ArgumentParser:
 
     def tangential_run(args):
         refused = {"--nu2": args.nu2 is not None, "--rtol": args.rtol is not None,
-                   "--model scalar": args.model != "vector"}
+                   "--model scalar": args.model != "vector", "--allow-fem": args.allow_fem}
         if _geometry(args, t, refused):
             return _run_grains(args, t, lambda a: grain_law.tangential_grain_law(a.G1, a.nu1, a.G2, a.R, a.a,
                                                                                  a.h0, a.gap))
+        _allow_fem_needs_rtol(args, t)
         if args.rtol is not None:
             return _run_chosen(args, t, lambda a: contact_law.tangential(a.G1, a.nu1, a.G2, h0=a.h0, d=a.d, a=a.a,
-                                                                          nu2=a.nu2, rtol=a.rtol))
+                                                                          nu2=a.nu2, rtol=a.rtol,
+                                                                          allow_fem=a.allow_fem))
         if args.nu2 is not None:
             t.error("--nu2 is used with --rtol only (the tangential law without a tolerance needs no nu2)")
         return _run_law(args, t, lambda a: contact_law.tangential_law(a.G1, a.nu1, a.G2, a=a.a, h0=a.h0, d=a.d,
