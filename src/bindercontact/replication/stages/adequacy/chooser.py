@@ -126,7 +126,8 @@ def law_heldout_dataset(held_normal, held_tangential, tolerances) -> xr.Dataset:
         dim = (f"{problem}_point",)
         err, model, bound = [], [], []
         for t in tol:
-            res = law(m1, held.nu1.values, m2, held.h0.values, held.d.values, nu2=held.nu2.values, rtol=float(t))
+            res = law(m1, held.nu1.values, m2, h0=held.h0.values, d=held.d.values, a=1.0, nu2=held.nu2.values,
+                      rtol=float(t), allow_fem=True)
             err.append(res.compliance / held.C_fem.values - 1.0)
             model.append([chooser.MODELS.index(m) for m in res.model])
             bound.append(res.error)
@@ -163,7 +164,7 @@ def model_choice_dataset(tolerances, nu2, h0_range, n_h0, log10_ratio_range, n_r
         law, m1, m2 = (chooser.normal, R * M2, M2) if problem == "normal" else (chooser.tangential, R, 1.0)
         for j, t in enumerate(tol):
             t0 = time.perf_counter()
-            res = law(m1, nu1, m2, H, d, nu2=N, rtol=float(t))
+            res = law(m1, nu1, m2, h0=H, d=d, a=1.0, nu2=N, rtol=float(t), allow_fem=True)
             seconds[i, j] = (time.perf_counter() - t0) / N.size
             model[i, j] = np.vectorize(chooser.MODELS.index)(res.model)
             bound[i, j] = res.error
