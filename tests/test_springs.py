@@ -30,12 +30,13 @@ def test_springs_are_the_choosers_at_the_derived_moduli():
     s = bond_springs(E1, NU1, G2=G2, nu2=NU2, a=A, h0=H0, d=D)
     M2 = 2 * G2 * (1 - NU2) / (1 - 2 * NU2)
     G1 = E1 / (2 * (1 + NU1))
-    n = chooser.normal(E1, NU1, M2, h0=H0, d=D, a=A, nu2=NU2, rtol=0.01)
-    t = chooser.tangential(G1, NU1, G2, h0=H0, d=D, a=A, nu2=NU2, rtol=0.01)
+    rtol_c = 0.01 / 1.01  # so that k = 1/(2C) meets 0.01: e/(1 - e) <= 0.01
+    n = chooser.normal(E1, NU1, M2, h0=H0, d=D, a=A, nu2=NU2, rtol=rtol_c)
+    t = chooser.tangential(G1, NU1, G2, h0=H0, d=D, a=A, nu2=NU2, rtol=rtol_c)
     np.testing.assert_array_equal(s.kn, 1.0 / (2.0 * n.compliance))
     np.testing.assert_array_equal(s.ks, 1.0 / (2.0 * t.compliance))
-    np.testing.assert_array_equal(s.kn_error, n.error)
-    np.testing.assert_array_equal(s.ks_error, t.error)
+    np.testing.assert_array_equal(s.kn_error, n.error / (1 - n.error))
+    np.testing.assert_array_equal(s.ks_error, t.error / (1 - t.error))
     assert s.kn_model.tolist() == n.model.tolist() and s.ks_model.tolist() == t.model.tolist()
     assert np.all(s.kn_error <= 0.01) and np.all(s.ks_error <= 0.01) and s.rtol == 0.01
 
@@ -50,7 +51,7 @@ def test_inside_the_box_one_percent_is_served_at_table_cost():
     served = s.kn_model == "layer_interpolated"
     assert served.all()
     np.testing.assert_array_equal(s.kn, 0.5 / Cn)
-    np.testing.assert_array_equal(s.kn_error, bn)
+    np.testing.assert_array_equal(s.kn_error, bn / (1 - bn))
 
 
 @settings(max_examples=40, deadline=None)
@@ -93,7 +94,8 @@ def test_without_tolerance_the_most_accurate_table_model_serves():
     n = chooser.normal(E1, NU1, moduli.constrained_modulus(G2, NU2), h0=H0, d=D, a=A, nu2=NU2)
     for i in range(3):
         table_bounds = {m: n.bounds[m][i] for m in chooser.TABLE_MODELS}
-        assert s.kn_error[i] == min(table_bounds.values())
+        e = min(table_bounds.values())
+        assert s.kn_error[i] == e / (1 - e)
         assert s.kn_model[i] == min(table_bounds, key=table_bounds.get)
     assert s.rtol is None
     out = bond_springs(E1, NU1, G2=G2, nu2=NU2, a=A, h0=A * 0.4, d=D, rtol=None)  # outside: reduced model, NaN
@@ -164,3 +166,14 @@ def test_the_face_imports_no_pipeline_or_fem_package():
             "print(sorted(heavy & {m.split('.')[0] for m in sys.modules}))\n")
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout
     assert out.strip() == "[]"
+
+
+@settings(max_examples=200, deadline=None)
+@given(C_true=st.floats(1e-12, 1e-3), e=st.floats(0.0, 0.5), side=st.sampled_from([-1.0, 1.0]))
+def test_spring_bound_covers_k_whenever_the_compliance_bound_covers_c(C_true, e, side):
+    """|C/C_true - 1| <= e (here at its extreme) implies |k/k_true - 1| <= e/(1 - e) for k = 1/(2C)."""
+    from bindercontact.springs import spring_bound
+
+    C = C_true * (1 + side * e)
+    k, k_true = 0.5 / C, 0.5 / C_true
+    assert abs(k / k_true - 1) <= float(spring_bound(e)) * (1 + 1e-12) + 1e-15

@@ -20,12 +20,14 @@ Geometry (exactly one of):
 
 * ``d``: the half-gap h(r) = h0 (1 + d r^2/a^2) of eq. (1), h0 > 0, 0 <= d < 1. The
   law is the chooser's (:func:`bindercontact.chooser.normal`,
-  :func:`~bindercontact.chooser.tangential`): with ``rtol`` (default 0.01) each contact
+  :func:`~bindercontact.chooser.tangential`): with ``rtol`` (default 0.01) each spring
   gets the cheapest model whose relative error bound against full elasticity is <=
-  rtol. Inside the validated box (:data:`bindercontact.envelope.BOX`: h0/a in [0.01,
-  0.25], nu2 in [0, 0.45], E1/M2 and G1/G2 in [0.01, 100], d in [0, 0.9], nu1 in
-  [0, 0.4]) the tabulated edge-aware law (``layer_interpolated``) meets 1 % at the cost
-  of a table look-up. Contacts only FEM can serve raise
+  rtol (the chooser is held to rtol/(1 + rtol) on C, so that k = 1/(2C) meets rtol).
+  Inside the validated box (:data:`bindercontact.envelope.BOX`: h0/a in [0.01, 0.25],
+  nu2 in [0, 0.45], E1/M2 and G1/G2 in [0.01, 100], d in [0, 0.9], nu1 in [0, 0.4]) the
+  tabulated edge-aware law (``layer_interpolated``) meets 1 % at the cost of a table
+  look-up nearly everywhere (not at the corner of thick, nearly incompressible binder).
+  Contacts only FEM can serve raise
   :class:`~bindercontact.chooser.FEMRequired` (how many, which bound of the box, the
   cost) unless ``allow_fem=True``. ``rtol=None``: the model of smallest bound at table
   cost, bound NaN outside the box.
@@ -61,8 +63,8 @@ class BondSprings:
 
     ``kn``, ``ks``: normal and tangential stiffness between the particle centres,
     1/(2 C) (force/length); ``kn_error``, ``ks_error``: their relative error bounds
-    against full elasticity (NaN: unknown), the bounds of C, which k = 1/(2C) carries
-    to first order; ``kn_model``, ``ks_model``: the model that served each contact
+    against full elasticity (NaN: unknown), e/(1 - e) from the bound e of C
+    (:func:`spring_bound`); ``kn_model``, ``ks_model``: the model that served each contact
     (:data:`bindercontact.chooser.MODELS`, or ``"sphere_gap"``); ``rtol`` the
     tolerance asked (None: none); ``note`` what the bounds cover.
     """
@@ -77,12 +79,21 @@ class BondSprings:
     note: str
 
 
+def spring_bound(compliance_bound) -> np.ndarray:
+    """The relative bound of k = 1/(2C) from that of C: |C/C_e - 1| <= e gives |k/k_e - 1| <= e/(1 - e)."""
+    e = np.asarray(compliance_bound, float)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        return np.where(e < 1.0, e / (1.0 - e), np.where(np.isnan(e), np.nan, np.inf))
+
+
 def _profile_springs(E1, nu1, G1, G2, M2, nu2, a, h0, d, rtol, allow_fem) -> BondSprings:
-    """Both loads by the chooser; FEM needed by either is reported once, for both."""
+    """Both loads by the chooser, held to rtol/(1 + rtol) on C so that k meets rtol; FEM needed by either
+    load is reported once, for both."""
+    rtol_c = None if rtol is None else rtol / (1.0 + rtol)
     laws, needs = {}, []
     for problem, law, first, second in (("normal", chooser.normal, E1, M2), ("tangential", chooser.tangential, G1, G2)):
         try:
-            laws[problem] = law(first, nu1, second, h0=h0, d=d, a=a, nu2=nu2, rtol=rtol, allow_fem=allow_fem)
+            laws[problem] = law(first, nu1, second, h0=h0, d=d, a=a, nu2=nu2, rtol=rtol_c, allow_fem=allow_fem)
         except chooser.FEMRequired as exc:
             needs.append(exc)
     if needs:
@@ -90,11 +101,18 @@ def _profile_springs(E1, nu1, G1, G2, M2, nu2, a, h0, d, rtol, allow_fem) -> Bon
         for exc in needs:
             for k, v in exc.outside.items():
                 outside[k] = outside.get(k, 0) + v
-        raise chooser.FEMRequired(" And: ".join(str(e) for e in needs), sum(e.count for e in needs),
+        raise chooser.FEMRequired(f"for rtol={rtol:g} on kn, ks (rtol/(1 + rtol) on the compliances): "
+                                  + " And: ".join(str(e) for e in needs), sum(e.count for e in needs),
                                   sum(e.seconds for e in needs), outside)
     n, t = laws["normal"], laws["tangential"]
-    return BondSprings(kn=n.stiffness, ks=t.stiffness, kn_error=n.error, ks_error=t.error, kn_model=n.model,
-                       ks_model=t.model, rtol=rtol, note=n.note)
+    if rtol is None:
+        note = ("no rtol: each spring by the model of smallest bound at table cost; bounds of k = 1/(2C) against "
+                "full elasticity, NaN outside the validated box")
+    else:
+        note = (f"each spring by the cheapest model whose bound of k = 1/(2C) against full elasticity is <= "
+                f"rtol = {rtol:g}")
+    return BondSprings(kn=n.stiffness, ks=t.stiffness, kn_error=spring_bound(n.error), ks_error=spring_bound(t.error),
+                       kn_model=n.model, ks_model=t.model, rtol=rtol, note=note)
 
 
 def _sphere_gap_springs(E1, nu1, G1, G2, M2, R, a, h0) -> BondSprings:
@@ -139,6 +157,7 @@ def bond_springs(E1, nu1, *, G2, nu2, a, h0, d=None, R=None, rtol=0.01, allow_fe
                                                                                       *shape.items())})
     G1, M2 = moduli.shear_modulus(E1, nu1), moduli.constrained_modulus(G2, nu2)
     if d is not None:
+        rtol = None if rtol is None else float(positive("rtol", rtol))
         return _profile_springs(E1, nu1, G1, G2, M2, nu2, a, h0, d, rtol, allow_fem)
     if rtol is not None:
         raise ValueError(f"rtol={rtol!r} is not allowed with R= (allowed: rtol=None): the sphere-gap model's error "
