@@ -79,9 +79,9 @@ class ToleranceNotMet(ValueError):
 class FEMRequired(ToleranceNotMet):
     """Some contacts need FEM (seconds each) and ``allow_fem`` was not set.
 
-    ``count``: how many contacts; ``seconds``: the estimated FEM time for them;
-    ``outside``: per bound of the validated box (``"h0/a"``, ``"nu2"``, ``"ratio"``,
-    ``"d"``, ``"nu1"``), how many of them lie beyond it.
+    ``count``: how many contacts; ``seconds``: the estimated FEM time for them
+    (:data:`FEM_SECONDS` each); ``outside``: how many of them lie beyond each bound of
+    the validated box, keyed by the bound (``"h0/a above 0.25"``, ``"G1/G2 above 100"``, ...).
     """
 
     def __init__(self, message: str, count: int, seconds: float, outside: dict):
