@@ -67,7 +67,7 @@ MODELS = ("closed_form", "corrected", "interpolated", "layer_interpolated", "lay
 TABLE_MODELS = ("closed_form", "corrected", "interpolated", "layer_interpolated")
 
 #: Wall seconds of one FEM solve with its error estimate (two meshes), one thread, cold mesh cache:
-#: the largest of four asphalt-mastic geometries of ``scripts/benchmarks/fem_cost.py`` (median 0.95 s
+#: the largest of four asphalt-mastic geometries of ``workflow/benchmarks/fem_cost.py`` (median 0.95 s
 #: normal, 2.2 s tangential, on a 2-core machine shared with other work).
 FEM_SECONDS = {"normal": 1.4, "tangential": 2.8}
 

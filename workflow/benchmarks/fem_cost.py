@@ -7,7 +7,7 @@ tangential joint (:func:`bindercontact.fem.normal_compliance_with_error`,
 geometry solved cold (mesh caches cleared: in a packing every bond has its own
 geometry). Prints one line per solve and the median and largest time per problem.
 
-    OPENBLAS_NUM_THREADS=1 python scripts/benchmarks/fem_cost.py
+    OPENBLAS_NUM_THREADS=1 python workflow/benchmarks/fem_cost.py
 """
 
 import time

@@ -14,7 +14,7 @@ are compared with it, k_law/k_reference - 1, median and range over the bonds:
 * the paper's closed form C1 + C2, eqs. (42), (43);
 * the reduced model, eq. (7) and the vector model (10)-(14), interpolated.
 
-    OPENBLAS_NUM_THREADS=1 python scripts/benchmarks/compare_dem_laws.py [N]
+    OPENBLAS_NUM_THREADS=1 python workflow/benchmarks/compare_dem_laws.py [N]
 
 prints a Markdown table (the README quotes it).
 """

@@ -8,7 +8,7 @@ Prints the median over repeats of the wall time per contact (normal and tangenti
 together), the models that served, the packages imported, and the numpy/scipy versions. Run
 it on one thread:
 
-    OPENBLAS_NUM_THREADS=1 OMP_NUM_THREADS=1 python scripts/benchmarks/bond_springs_cost.py [N]
+    OPENBLAS_NUM_THREADS=1 OMP_NUM_THREADS=1 python workflow/benchmarks/bond_springs_cost.py [N]
 """
 
 import sys
