@@ -5,7 +5,7 @@ import pytest
 from scipy.integrate import quad
 
 from bindercontact import closed_form as cf
-from bindercontact import fem, layer, moduli, normal
+from bindercontact import fem, layer, layer_tangential, moduli, normal
 from bindercontact.layer_halfspace import compliance_matrix, halfspace_parts, radial_kernel
 
 
@@ -130,3 +130,18 @@ def test_joint_matches_fem_over_the_box(point):
     C, est = layer.normal_compliance_with_error(E1, nu1, 1.0, nu2, h0, d)
     C_fem, fem_err = fem.normal_compliance_with_error(E1, nu1, 1.0, nu2, h0, d)
     assert abs(C / C_fem - 1) <= est + fem_err and abs(C / C_fem - 1) < 3e-3
+
+
+@pytest.mark.parametrize("solver", [layer.normal_compliance_with_error,
+                                    layer_tangential.tangential_compliance_with_error])
+@pytest.mark.parametrize("d", [1e-300, 1e-14, 1e-12, 1e-10, 1e-8])
+def test_a_vanishing_lens_tends_continuously_to_the_flat_joint(solver, d):
+    """The lens's stiffness grows as 1/(h0 d): written in the jump across the lens the system
+    stays well conditioned, so C(d) -> C(0) with C(d)/C(0) - 1 = O(d) (measured slope 0.4-0.5
+    at h0 = 0.1 a, E1 = 117 G2) and the mode estimate does not move (the formulation in the
+    surface displacement failed at d = 1e-12 and lost digits at 1e-10). Round-off: 1e-11."""
+    args = (70e9, 0.2, 6e8, 0.3, 1e-4)
+    C0, e0 = solver(*args, 0.0, 1e-3)
+    C, e = solver(*args, d, 1e-3)
+    assert abs(C / C0 - 1.0) <= d + 1e-11
+    assert abs(e - e0) <= 1e-9

@@ -55,10 +55,13 @@ def test_package_nodes_regenerate_from_the_layer_solver(problem):
     index = np.random.default_rng(5).choice(total, 3, replace=False)
     coords = [np.concatenate(c) for c in zip(*(lt.node_coordinates(problem, t.counts, i, i + 1) for i in index))]
     q, b = lt.layer_values(problem, coords)
-    np.testing.assert_allclose(t.q(coords), q, rtol=0, atol=1e-12)
+    # the solver's round-off at the nodes: the tables were built with the lens written in the
+    # surface displacement, the solver now writes it in the jump across the lens (equivalent
+    # algebra, system condition ~6e10); over 40 random nodes the two differ by up to 1.4e-10 in q
+    np.testing.assert_allclose(t.q(coords), q, rtol=0, atol=1e-9)
     flat = np.unravel_index(index, t.counts)
     ascending = tuple(n - 1 - i for n, i in zip(t.counts, flat))  # the bound is stored ascending
-    np.testing.assert_allclose(t.layer_nodes[ascending], b, rtol=1e-12)
+    np.testing.assert_allclose(t.layer_nodes[ascending], b, rtol=0, atol=1e-9)  # a relative error, same round-off
 
 
 @pytest.mark.parametrize("problem", PROBLEMS)

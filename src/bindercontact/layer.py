@@ -26,7 +26,9 @@ With :math:`\zeta = z/h(r)` and ``n`` modes (:mod:`bindercontact.layer_energy`),
 (``u_s``, ``v_s`` the displacement of the binder's top; ``n = 1`` is the classical
 parabolic bulge of bonded elastomer layers), and in the lens, with
 :math:`\eta = (z-h)/(H-h)`, linear interpolation between the binder's top and the
-half-space's surface ``(u_h, v_h)`` plus ``m`` bubbles :math:`\eta^j(1-\eta)`.
+half-space's surface ``(u_h, v_h)`` plus ``m`` bubbles :math:`\eta^j(1-\eta)`,
+written in the jump ``u_h - u_s`` across the lens, which keeps the system well
+conditioned as d -> 0 (:mod:`bindercontact.layer_energy`).
 
 Energy functional
 -----------------
@@ -91,7 +93,7 @@ from scipy.linalg import cho_solve_banded, cholesky_banded
 
 from ._checks import broadcast, integer, particle_modulus, poisson_ratio, positive, shape_parameter
 from .layer_basis import panel_basis
-from .layer_energy import banded_to_dense, field_dofs, fixed_dofs, layer_parts
+from .layer_energy import banded_to_dense, field_dofs, fixed_dofs, layer_parts, surface_loads
 from .layer_halfspace import compliance_matrix, halfspace_parts
 from .moduli import lame_lambda, shear_modulus
 
@@ -165,10 +167,8 @@ def _dimensionless(E1, nu1, nu2, h0, d, modes, lens_modes, res) -> float:
         return _rigid_particle(parts, nu2)
     G1 = float(shear_modulus(E1, nu1))
     K = _stiffness(parts, nu2, G1, nu1)
-    surface = np.concatenate([field_dofs(parts, name) for name in parts.surface])
-    rhs = np.zeros((K.shape[1], surface.size))
-    rhs[surface, np.arange(surface.size)] = 1.0
-    flexibility = cho_solve_banded((cholesky_banded(K, lower=False), False), rhs)[surface]
+    T = surface_loads(parts)
+    flexibility = T.T @ cho_solve_banded((cholesky_banded(K, lower=False), False), T)
     B, c = _pairing(res)
     A = compliance_matrix(E1, nu1, halfspace_parts(*res)) + B @ flexibility @ B
     return 1.0 / float(c @ np.linalg.solve(A, c))

@@ -15,10 +15,18 @@ odd in z: the mid-plane is a plane of symmetry (``u_z = 0``, no shear).
 *Lens* (``d > 0``), :math:`h(r) \le z \le H = h(1)`, thickness :math:`t = H - h(r)`,
 :math:`\eta = (z - h)/t`, with ``m`` modes :math:`b_j(\eta) = \eta^j (1 - \eta)`:
 
-.. math:: u_r = (1-\eta)\,u_s + \eta\,u_h + \sum_j b_j\,A_j, \qquad
-          u_z = (1-\eta)\,v_s + \eta\,v_h + \sum_j b_j\,B_j,
+.. math:: u_r = u_s + \eta\,u_j + \sum_j b_j\,A_j, \qquad
+          u_z = v_s + \eta\,v_j + \sum_j b_j\,B_j,
 
-``u_h``, ``v_h`` the displacements of the half-space's surface z = H.
+``u_j``, ``v_j`` the jump of the displacement across the lens, so that the
+half-space's surface z = H moves by ``(u_s + u_j, v_s + v_j)`` (:func:`surface_loads`).
+The lens's stiffness grows as 1/t: written in the surface displacements ``u_h``
+themselves, the 1/t part acts on ``u_h - u_s`` only, a rank-deficient block that
+swamps the binder's stiffness (measured at h0 = 0.1 a, E1 = 117 G2: the Cholesky
+factorisation fails at d = 1e-12, and at d = 1e-10 the mode estimate is 8.6e-4
+instead of 3.5e-4). In the jumps it is a definite diagonal
+block, the system stays well conditioned at every d, and the jumps vanish with t, so
+d -> 0 tends continuously to the lens-free joint (d = 0).
 
 Strains, with derivatives at fixed z (:math:`\partial_r\zeta = -\zeta h'/h`,
 :math:`\partial_r\eta = -(1-\eta)h'/t` since :math:`t' = -h'`):
@@ -62,8 +70,9 @@ class LayerParts:
     the fields that vanish on the axis, node 0 fixed (the radial ones here; in the
     tangential problem, :mod:`bindercontact.layer_tangential_energy`, the B- and
     W-type); ``binder``, ``lens``: (S, V) in upper banded storage on the node-major
-    layout (``lens`` None for d = 0); ``surface``: the names of the fields that meet
-    the half-space; ``top``: the binder's top.
+    layout (``lens`` None for d = 0); ``surface``: per displacement component of the
+    half-space's surface, the fields whose sum it is (the top alone for d = 0, the
+    top plus the lens's jump for d > 0; :func:`surface_loads`); ``top``: the binder's top.
     """
 
     fields: tuple
@@ -162,8 +171,8 @@ def _lens_strains(basis: PanelBasis, h0, d, m):
         E[3, 1] = f + zero
         return E
 
-    E = {"us": radial(1.0 - eta, -1.0 + zero), "uh": radial(eta, 1.0 + zero),
-         "vs": axial(1.0 - eta, -1.0 + zero), "vh": axial(eta, 1.0 + zero)}
+    E = {"us": radial(1.0 + zero, zero), "uj": radial(eta, 1.0 + zero),
+         "vs": axial(1.0 + zero, zero), "vj": axial(eta, 1.0 + zero)}
     for j in range(1, m + 1):
         b, db = eta**j * (1.0 - eta), j * eta ** (j - 1) - (j + 1) * eta**j
         E[f"A{j}"] = radial(b, db)
@@ -231,12 +240,12 @@ def layer_parts(h0: float, d: float, modes: int, lens_modes: int, resolution: tu
     fields = list(binder_fields)
     if d > 0:
         bubbles = range(1, lens_modes + 1)
-        fields += ["uh", "vh"] + [f"A{j}" for j in bubbles] + [f"B{j}" for j in bubbles]
+        fields += ["uj", "vj"] + [f"A{j}" for j in bubbles] + [f"B{j}" for j in bubbles]
     radial = tuple(f for f in fields if f[0] in "uUA")
     binder = assemble(basis, fields, *_binder_strains(basis, h0, d, modes))
     lens = assemble(basis, fields, *_lens_strains(basis, h0, d, lens_modes)) if d > 0 else None
     frozen(*binder, *(lens or ()))
-    surface = ("uh", "vh") if d > 0 else ("us", "vs")
+    surface = (("us", "uj"), ("vs", "vj")) if d > 0 else (("us",), ("vs",))
     return LayerParts(tuple(fields), radial, basis.size, binder, lens, surface, ("us", "vs"))
 
 
@@ -250,3 +259,20 @@ def field_dofs(parts: LayerParts, name: str) -> np.ndarray:
     i, F = parts.fields.index(name), len(parts.fields)
     start = 1 if name in parts.radial else 0
     return np.arange(start, parts.size) * F + i
+
+
+def surface_loads(parts: LayerParts) -> np.ndarray:
+    """The (dofs, surface coefficients) matrix T with T^T x the half-space's surface
+    displacement: each column a unit at the free nodes of every field in that
+    component's sum (``parts.surface``), components in order, nodes ascending in r.
+    The surface flexibility of a stiffness K is T^T K^-1 T."""
+    columns = [np.stack([field_dofs(parts, name) for name in names]) for names in parts.surface]
+    n = sum(c.shape[1] for c in columns)
+    T = np.zeros((parts.size * len(parts.fields), n))
+    start = 0
+    for c in columns:
+        k = start + np.arange(c.shape[1])
+        for dofs in c:
+            T[dofs, k] = 1.0
+        start += c.shape[1]
+    return T

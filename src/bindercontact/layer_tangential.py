@@ -29,7 +29,8 @@ Kinematics (first azimuthal mode)
 odd in-plane and even normal displacement: on the mid-plane U = V = 0 and
 sigma_zz = 0, the FEM's antisymmetry conditions, hold for every member. The lens
 interpolates linearly between the binder's top and the half-space's surface
-``(a_h, b_h, w_h)`` plus ``m`` bubbles (:mod:`bindercontact.layer_tangential_energy`).
+``(a_h, b_h, w_h)`` (written as the jump across the lens) plus ``m`` bubbles
+(:mod:`bindercontact.layer_tangential_energy`).
 
 Hybrid functional
 -----------------
@@ -101,14 +102,14 @@ from scipy.linalg.lapack import dtbtrs
 
 from ._checks import broadcast, integer, particle_modulus, poisson_ratio, positive, shape_parameter
 from .layer import DEFAULT_LENS_MODES, DEFAULT_MODES, _resolution, _stiffness, pointwise_compliance
-from .layer_energy import banded_to_dense, field_dofs
+from .layer_energy import banded_to_dense, field_dofs, surface_loads
 from .layer_tangential_energy import tangential_layer_parts
 from .layer_tangential_halfspace import pairing, tangential_compliance_matrix, tangential_halfspace_parts
 
 
 def _rigid_particle(parts, nu2) -> float:
     """C a G2 with the binder's top translated by 1 (a_s = 1, b_s = w_s = 0)."""
-    binder = [i for i, f in enumerate(parts.fields) if not (f.endswith("h") or f.startswith("L"))]
+    binder = [i for i, f in enumerate(parts.fields) if not (f.endswith("j") or f.startswith("L"))]
     F = len(parts.fields)
     dofs = np.flatnonzero(np.isin(np.arange(parts.size * F) % F, binder))
     K = banded_to_dense(_stiffness(parts, nu2, 0.0, 0.0, lens=False))[np.ix_(dofs, dofs)]
@@ -137,9 +138,7 @@ def _dimensionless(G1, nu1, nu2, h0, d, modes, lens_modes, res) -> float:
     K[u - right, pin + right] = 0.0  # K[pin, pin + k]
     K[u - k[:pin], pin] = 0.0  # K[pin - k, pin]
     K[u, pin] = 1.0
-    surface = np.concatenate([field_dofs(parts, name) for name in parts.surface])
-    rhs = np.zeros((K.shape[1], surface.size))
-    rhs[surface, np.arange(surface.size)] = 1.0
+    rhs = surface_loads(parts)
     rhs[pin] = 0.0
     Y, info = dtbtrs(cholesky_banded(K, lower=False), rhs, uplo="U", trans="T")  # K = U^T U: Y = U^-T rhs
     if info:

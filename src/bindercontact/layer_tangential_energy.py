@@ -28,8 +28,11 @@ in-plane strain and e_zz being odd in z, sigma_zz = 0: the FEM's mid-plane
 conditions, met by every member of the kinematics.
 
 *Lens* (d > 0), :math:`h(r) \le z \le H = h(1)`, :math:`\eta = (z-h)/(H-h)`: each of
-A, B, W is ``(1 - eta)`` times the binder's top plus ``eta`` times the half-space's
-surface ``(a_h, b_h, w_h)`` plus ``m`` bubbles :math:`\eta^j(1-\eta)`.
+A, B, W is the binder's top plus ``eta`` times the jump across the lens
+``(a_j, b_j, w_j)`` plus ``m`` bubbles :math:`\eta^j(1-\eta)`; the half-space's surface
+moves by top plus jump (written in the jumps, the lens's 1/(H - h) stiffness is a
+definite block and the system stays well conditioned as d -> 0; see
+:mod:`bindercontact.layer_energy`).
 
 Derivatives at fixed z: :math:`\partial_r\zeta = -\zeta h'/h`,
 :math:`\partial_r\eta = -(1-\eta)h'/(H-h)`. The z-integrals are Gauss rules exact for the
@@ -37,7 +40,7 @@ polynomial integrands, the r-integrals the basis's rule
 (:func:`bindercontact.layer_energy.assemble`). B- and W-type fields are held at zero
 on the axis. The rigid rotation of the joint about the y-axis through the origin,
 u = omega (z, 0, -x) (A = omega z, B = 0, W = -omega r: a_s = omega h, w_s = -omega r,
-a_h = omega H, w_h = -omega r), lies in the kinematics and has zero energy
+jump a_j = omega (H - h), w_j = 0), lies in the kinematics and has zero energy
 (:func:`rotation_mode`).
 """
 
@@ -103,8 +106,8 @@ def _lens_strains(basis: PanelBasis, h0, d, m):
     eta = eta * one
     E = {}
     for kind in "abw":
-        E[f"{kind}s"] = _strain(kind, 1.0 - eta, -one, dz, sr, x, shape)
-        E[f"{kind}h"] = _strain(kind, eta, one, dz, sr, x, shape)
+        E[f"{kind}s"] = _strain(kind, one, 0.0 * one, dz, sr, x, shape)
+        E[f"{kind}j"] = _strain(kind, eta, one, dz, sr, x, shape)
         for j in range(1, m + 1):
             b, db = eta**j * (1.0 - eta), j * eta ** (j - 1) - (j + 1) * eta**j
             E[f"L{kind}{j}"] = _strain(kind, b, db, dz, sr, x, shape)
@@ -125,12 +128,12 @@ def tangential_layer_parts(h0: float, d: float, modes: int, lens_modes: int, res
     basis = panel_basis(*resolution)
     fields = ["as", "bs", "ws"] + [f"{c}{k}" for k in range(1, modes + 1) for c in "ABW"]
     if d > 0:
-        fields += ["ah", "bh", "wh"] + [f"L{c}{j}" for j in range(1, lens_modes + 1) for c in "abw"]
+        fields += ["aj", "bj", "wj"] + [f"L{c}{j}" for j in range(1, lens_modes + 1) for c in "abw"]
     held = tuple(f for f in fields if _kind(f) in "bw")
     binder = assemble(basis, fields, *_binder_strains(basis, h0, d, modes), WEIGHTS)
     lens = assemble(basis, fields, *_lens_strains(basis, h0, d, lens_modes), WEIGHTS) if d > 0 else None
     frozen(*binder, *(lens or ()))
-    surface = ("ah", "bh", "wh") if d > 0 else ("as", "bs", "ws")
+    surface = tuple((f"{c}s", f"{c}j") if d > 0 else (f"{c}s",) for c in "abw")
     return LayerParts(tuple(fields), held, basis.size, binder, lens, surface, ("as", "bs", "ws"))
 
 
@@ -142,7 +145,7 @@ def rotation_mode(parts: LayerParts, h0: float, d: float, resolution: tuple) -> 
     n = np.zeros(parts.size * F)
     values = {"as": h0 * (1.0 + d * x**2), "ws": -x}
     if d > 0:
-        values |= {"ah": np.full(x.size, h0 * (1.0 + d)), "wh": -x}
+        values["aj"] = h0 * d * (1.0 - x**2)  # H - h(r); the jump of w is zero
     for name, v in values.items():
         n[np.arange(parts.size) * F + parts.fields.index(name)] = v
     return n
