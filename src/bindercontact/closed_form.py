@@ -17,7 +17,7 @@ from functools import lru_cache
 import numpy as np
 
 from . import corrected, interpolated
-from ._checks import broadcast, choice, poisson_ratio, positive, shape_parameter
+from ._checks import broadcast, choice, poisson_ratio, positive, representable_result, shape_parameter
 from .kernels import ring_integral, ring_integral_approx
 from .quadrature import graded_rule
 
@@ -251,10 +251,13 @@ def normal_compliance(E1, nu1, E2, h0, d, a=1.0, estimate: str = "best", H_sourc
     if estimate in REDUCED_ESTIMATES:
         return _reduced(estimate).normal_compliance(E1, nu1, E2, h0, d, a)
     nu1, h0, d, a = _common(nu1, h0, d, a)
-    broadcast(E1=positive("E1", E1), nu1=nu1, E2=positive("E2", E2), h0=h0, d=d, a=a)
-    C1 = binder_compliance_normal(E2, h0, d, a)
-    C2 = particle_compliance_normal(E1, nu1, a)
-    return _combine(C1, C2, d, estimate, H_source, upper_factor=1.0)
+    E1, E2 = positive("E1", E1), positive("E2", E2)
+    broadcast(E1=E1, nu1=nu1, E2=E2, h0=h0, d=d, a=a)
+    with np.errstate(all="ignore"):  # over- and underflow are reported by representable_result
+        C1 = binder_compliance_normal(E2, h0, d, a)
+        C2 = particle_compliance_normal(E1, nu1, a)
+        C = _combine(C1, C2, d, estimate, H_source, upper_factor=1.0)
+    return representable_result(C, ("E1", "nu1", "E2", "h0", "d", "a"), (E1, nu1, E2, h0, d, a))
 
 
 def tangential_compliance(G1, nu1, G2, h0, d, a=1.0, estimate: str = "best", H_source="integral"):
@@ -271,10 +274,13 @@ def tangential_compliance(G1, nu1, G2, h0, d, a=1.0, estimate: str = "best", H_s
     if estimate in REDUCED_ESTIMATES:
         return _reduced(estimate).tangential_compliance(G1, nu1, G2, h0, d, a)
     nu1, h0, d, a = _common(nu1, h0, d, a)
-    broadcast(G1=positive("G1", G1), nu1=nu1, G2=positive("G2", G2), h0=h0, d=d, a=a)
-    C1 = binder_compliance_tangential(G2, h0, d, a)
-    C2 = particle_compliance_tangential(G1, nu1, a)
-    return _combine(C1, C2, d, estimate, H_source, upper_factor=2.0 / (2.0 - nu1))
+    G1, G2 = positive("G1", G1), positive("G2", G2)
+    broadcast(G1=G1, nu1=nu1, G2=G2, h0=h0, d=d, a=a)
+    with np.errstate(all="ignore"):  # over- and underflow are reported by representable_result
+        C1 = binder_compliance_tangential(G2, h0, d, a)
+        C2 = particle_compliance_tangential(G1, nu1, a)
+        C = _combine(C1, C2, d, estimate, H_source, upper_factor=2.0 / (2.0 - nu1))
+    return representable_result(C, ("G1", "nu1", "G2", "h0", "d", "a"), (G1, nu1, G2, h0, d, a))
 
 
 def _reduced(estimate):

@@ -43,8 +43,8 @@ import numpy as np
 from scipy.optimize import linprog
 
 from . import limits
-from ._checks import choice
-from .interpolated import PROBLEMS, finite_result, normal_variables, tangential_variables
+from ._checks import choice, representable_result
+from .interpolated import PROBLEMS, normal_variables, tangential_variables
 
 COEFFICIENT_FILE = "corrected.json"
 NAMES = ("p0", "p1", "p2", "p3", "p4")
@@ -157,10 +157,10 @@ def normal_compliance_with_bound(E1, nu1, E2, h0, d, a=1.0, correction=None):
     ``correction``: a :class:`Correction` (default: the package's).
     """
     corr = load_correction("normal") if correction is None else correction
-    with np.errstate(over="ignore", invalid="ignore"):  # overflow is reported by finite_result
+    with np.errstate(all="ignore"):  # reported by representable_result
         eps, dd, C12 = normal_variables(E1, nu1, E2, h0, d, a)
         C = C12 * corr.factor(fraction_of_eps("normal", eps, dd), dd)
-    C = finite_result(C, ("E1", "nu1", "E2", "h0", "d", "a"), (E1, nu1, E2, h0, d, a))
+    C = representable_result(C, ("E1", "nu1", "E2", "h0", "d", "a"), (E1, nu1, E2, h0, d, a))
     return C, np.full(np.shape(C), corr.error_bound)[()]
 
 
@@ -176,10 +176,10 @@ def tangential_compliance_with_bound(G1, nu1, G2, h0, d, a=1.0, correction=None)
     moduli), broadcast together; C in length/force.
     """
     corr = load_correction("tangential") if correction is None else correction
-    with np.errstate(over="ignore", invalid="ignore"):  # overflow is reported by finite_result
+    with np.errstate(all="ignore"):  # reported by representable_result
         eps, dd, _, C12 = tangential_variables(G1, nu1, G2, h0, d, a)
         C = C12 * corr.factor(fraction_of_eps("tangential", eps, dd), dd)
-    C = finite_result(C, ("G1", "nu1", "G2", "h0", "d", "a"), (G1, nu1, G2, h0, d, a))
+    C = representable_result(C, ("G1", "nu1", "G2", "h0", "d", "a"), (G1, nu1, G2, h0, d, a))
     return C, np.full(np.shape(C), corr.error_bound)[()]
 
 

@@ -57,7 +57,7 @@ from importlib import resources
 import numpy as np
 
 from . import chebyshev, limits
-from ._checks import broadcast, choice, poisson_ratio, positive, shape_parameter
+from ._checks import broadcast, choice, poisson_ratio, positive, representable_result, shape_parameter
 
 PROBLEMS = ("normal", "tangential")
 TABLE_FILES = {"normal": "normal_interpolated.npz", "tangential": "tangential_interpolated.npz"}
@@ -203,17 +203,6 @@ def tangential_variables(G1, nu1, G2, h0, d, a):
     return eps, d, (nu1 / two_nu) ** 2, C1 + C2
 
 
-def finite_result(C, names, arrays) -> np.ndarray:
-    """``C`` if every value is finite; else a ValueError naming the inputs of the first bad one."""
-    bad = ~np.isfinite(C)
-    if bad.any():
-        i = np.flatnonzero(bad.ravel())[0]
-        where = ", ".join(f"{n}={float(np.ravel(v)[i])!r}" for n, v in zip(names, np.broadcast_arrays(*arrays)))
-        raise ValueError(f"compliance {float(C.ravel()[i])!r} is not finite at {where} (allowed: inputs whose "
-                         "compliance C1 + C2 is a finite float64)")
-    return C if C.ndim else C[()]
-
-
 # ---------------------------------------------------------------- the laws ---
 def normal_compliance_with_bound(E1, nu1, E2, h0, d, a=1.0, table=None):
     """(C, bound): eq. (7)'s compliance delta_z/P_z, interpolated, and its relative error bound.
@@ -225,10 +214,10 @@ def normal_compliance_with_bound(E1, nu1, E2, h0, d, a=1.0, table=None):
     package's).
     """
     table = load_table("normal") if table is None else table
-    with np.errstate(over="ignore", invalid="ignore"):  # overflow is reported by finite_result
+    with np.errstate(all="ignore"):  # reported by representable_result
         eps, dd, C12 = normal_variables(E1, nu1, E2, h0, d, a)
         C = C12 * np.exp(table.log_correction(eps.ravel(), dd.ravel()).reshape(eps.shape))
-    C = finite_result(C, ("E1", "nu1", "E2", "h0", "d", "a"), (E1, nu1, E2, h0, d, a))
+    C = representable_result(C, ("E1", "nu1", "E2", "h0", "d", "a"), (E1, nu1, E2, h0, d, a))
     return C, np.full(np.shape(C), table.error_bound)[()]
 
 
@@ -245,10 +234,10 @@ def tangential_compliance_with_bound(G1, nu1, G2, h0, d, a=1.0, table=None):
     ``table``: as in :func:`normal_compliance_with_bound`.
     """
     table = load_table("tangential") if table is None else table
-    with np.errstate(over="ignore", invalid="ignore"):  # overflow is reported by finite_result
+    with np.errstate(all="ignore"):  # reported by representable_result
         eps, dd, gamma, C12 = tangential_variables(G1, nu1, G2, h0, d, a)
         C = C12 * np.exp(table.log_correction(eps.ravel(), dd.ravel(), gamma.ravel()).reshape(eps.shape))
-    C = finite_result(C, ("G1", "nu1", "G2", "h0", "d", "a"), (G1, nu1, G2, h0, d, a))
+    C = representable_result(C, ("G1", "nu1", "G2", "h0", "d", "a"), (G1, nu1, G2, h0, d, a))
     return C, np.full(np.shape(C), table.error_bound)[()]
 
 
