@@ -215,7 +215,7 @@ def representable_result(value, names, arrays, what: str = "compliance") -> np.n
         where = ", ".join(f"{n}={float(v.ravel()[i])!r}" for n, v in zip(names, full))
         at = f" (element {i} of the flattened inputs)" if value.ndim else ""
         v = float(value.ravel()[i])
-        problem = ("is not finite" if not np.isfinite(v) else "is not positive" if v <= 0.0
+        problem = ("is not finite" if not np.isfinite(v) else "is negative" if v < 0.0
                    else "underflows float64")
         raise ValueError(f"{what} {v!r} {problem} at {where}{at} (allowed: inputs whose {what} is a normal "
                          f"positive float64, in [{TINY:.3g}, {HUGE:.3g}]; rescale the units)")
