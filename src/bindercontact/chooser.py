@@ -43,7 +43,9 @@ from functools import partial
 import numpy as np
 
 from . import closed_form, corrected, envelope, interpolated, layer, layer_interpolated, layer_tangential, moduli
-from ._checks import broadcast, poisson_ratio, positive, shape_parameter
+from ._checks import broadcast, poisson_ratio, positive, shape_parameter, tolerance
+from .fem_mesh import range_text as fem_range_text
+from .fem_mesh import supported as fem_supported
 
 #: The models, cheapest first.
 MODELS = ("closed_form", "corrected", "interpolated", "layer_interpolated", "layer", "fem")
@@ -96,10 +98,7 @@ def _rtol(rtol, nu2):
     if nu2 is None:
         raise ValueError("rtol needs nu2, the binder's Poisson ratio: without it the modelling error of every "
                          "model but FEM is unknown (pass nu2=...)")
-    r = float(rtol)
-    if not (np.isfinite(r) and r > 0):
-        raise ValueError(f"rtol={rtol!r} is not a positive finite number")
-    return r
+    return tolerance("rtol", rtol)
 
 
 def _choose(problem, cheap, C_int, fast_layer, ratio, nu1, nu2, h0, d, a, G2, rtol):
@@ -140,7 +139,7 @@ def _choose(problem, cheap, C_int, fast_layer, ratio, nu1, nu2, h0, d, a, G2, rt
         if name == "layer":
             todo = open_ & envelope.in_box(h0 / a, nu2, ratio, d, nu1)
         else:
-            todo = open_.copy()
+            todo = open_ & fem_supported(h0 / a, _shear_ratio(problem, ratio, nu1, nu2))
         if not todo.any():
             continue
         Cm, b = _expensive(problem, name, ratio, nu1, nu2, h0, d, a, G2, todo)
@@ -151,12 +150,25 @@ def _choose(problem, cheap, C_int, fast_layer, ratio, nu1, nu2, h0, d, a, G2, rt
         open_ &= ~ok
     if open_.any():
         i = np.unravel_index(np.flatnonzero(open_)[0], shape)
-        raise ToleranceNotMet(f"rtol={rtol!r} is not met at element {tuple(int(k) for k in i)}: FEM's error "
-                              f"estimate there is {float(bounds['fem'][i]):.3g} (h0/a={float(h0[i] / a[i]):.4g}, "
-                              f"nu2={float(nu2[i])!r}); ask for a larger rtol")
+        element = f"element {tuple(int(k) for k in i)}" if shape else "the joint"
+        where = (f"{element} (h0/a={float(h0[i] / a[i]):.4g}, nu2={float(nu2[i])!r}, "
+                 f"{'E1/E2' if problem == 'normal' else 'G1/G2'}={float(ratio[i]):.4g})")
+        if np.isnan(bounds["fem"][i]):
+            raise ToleranceNotMet(f"rtol={rtol!r} is not met at {where}: no cheaper model meets it and the joint is "
+                                  f"outside the FEM's supported range ({fem_range_text()}); outside the layer "
+                                  "model's validated box no model's bound is known; ask for a larger rtol")
+        raise ToleranceNotMet(f"rtol={rtol!r} is not met at {where}: FEM's error estimate there is "
+                              f"{float(bounds['fem'][i]):.3g}; ask for a larger rtol")
     note = ("each element served by the cheapest model whose bound (numerical plus modelling error against full "
             f"elasticity) is <= rtol = {rtol:g}")
     return ChosenLaw(C, 1.0 / (2.0 * C), err, model, bounds, rtol, True, note)
+
+
+def _shear_ratio(problem, ratio, nu1, nu2):
+    """G1/G2 from the chooser's stiffness ratio (E1/E2 with E2 constrained, or G1/G2)."""
+    if problem == "tangential":
+        return ratio
+    return ratio * moduli.constrained_modulus(1.0, nu2) / (2.0 * (1.0 + nu1))
 
 
 def _expensive(problem, name, ratio, nu1, nu2, h0, d, a, G2, mask):

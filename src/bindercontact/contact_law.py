@@ -38,7 +38,7 @@ from __future__ import annotations
 import warnings
 from dataclasses import asdict, dataclass, replace
 
-from ._checks import ToleranceWarning, poisson_ratio, positive
+from ._checks import ToleranceWarning, flag, poisson_ratio, positive, representable_result, scalar
 from .chooser import MODELS, ChosenLaw, ToleranceNotMet, normal, tangential
 
 __all__ = ["MODELS", "ChosenLaw", "ToleranceNotMet", "normal", "tangential", "normal_law", "tangential_law"]
@@ -218,8 +218,20 @@ def _fast_laws(problem: str, *args) -> dict[str, FastLaw]:
     return out
 
 
-def _springs(C: float, best: float) -> SpringStiffness:
-    return SpringStiffness(accurate=1.0 / (2.0 * C), closed_form_best=1.0 / (2.0 * best))
+#: The end of the scalar laws' array messages: where arrays go.
+_ARRAYS = {"normal": "the law takes one joint; use contact_law.normal() for arrays",
+           "tangential": "the law takes one joint; use contact_law.tangential() for arrays"}
+
+
+def _scalars(problem: str, **inputs) -> list[float]:
+    """The inputs of one joint as Python floats (ValueError naming an array, a bool or a string)."""
+    return [scalar(name, value, _ARRAYS[problem]) for name, value in inputs.items()]
+
+
+def _springs(C: float, best: float, names, values) -> SpringStiffness:
+    """k = 1/(2 C), refused where it overflows or underflows (:func:`representable_result`)."""
+    k, k_best = (float(representable_result(0.5 / c, names, values, "spring stiffness")) for c in (C, best))
+    return SpringStiffness(accurate=k, closed_form_best=k_best)
 
 
 def interface_shear_indication(nu1, C1z, C2z) -> InterfaceShear:
@@ -263,11 +275,15 @@ def normal_law(E1, nu1, E2, a, h0, d, nu2=None, with_fem=False) -> NormalLaw:
     from . import closed_form as cf
     from . import normal
 
+    E1, nu1, E2, a, h0, d = _scalars("normal", E1=E1, nu1=nu1, E2=E2, a=a, h0=h0, d=d)
+    nu2 = None if nu2 is None else _scalars("normal", nu2=nu2)[0]
+    with_fem = flag("with_fem", with_fem)
+    names, values = ("E1", "nu1", "E2", "a", "h0", "d"), (E1, nu1, E2, a, h0, d)
     closed = _closed_forms(cf.normal_compliance, E1, nu1, E2, h0, d, a)
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", ToleranceWarning)
         C, estimate, converged = normal.compliance_with_error(E1, nu1, E2, h0, d, a)
-    C = float(C)
+    C = float(representable_result(C, names, values))
     binder = None if nu2 is None else binder_moduli_from_constrained(E2, nu2)
     law = NormalLaw(
         inputs=NormalInputs(E1=float(E1), nu1=float(nu1), E2=float(E2), a=float(a), h0=float(h0), d=float(d),
@@ -276,7 +292,7 @@ def normal_law(E1, nu1, E2, a, h0, d, nu2=None, with_fem=False) -> NormalLaw:
         accurate=Accurate(compliance=C, error_estimate=float(estimate), tolerance=normal.DEFAULT_RTOL,
                           converged=bool(converged)),
         **_fast_laws("normal", E1, nu1, E2, h0, d, a),
-        spring_stiffness=_springs(C, closed.best),
+        spring_stiffness=_springs(C, closed.best, names, values),
         interface_shear=interface_shear_indication(nu1, closed.binder, closed.particle),
         binder_moduli=binder,
         fem=None,
@@ -310,11 +326,13 @@ def tangential_law(G1, nu1, G2, a, h0, d, model="vector") -> TangentialLaw:
     from . import closed_form as cf
     from . import tangential
 
+    G1, nu1, G2, a, h0, d = _scalars("tangential", G1=G1, nu1=nu1, G2=G2, a=a, h0=h0, d=d)
+    names, values = ("G1", "nu1", "G2", "a", "h0", "d"), (G1, nu1, G2, a, h0, d)
     closed = _closed_forms(cf.tangential_compliance, G1, nu1, G2, h0, d, a)
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", ToleranceWarning)
         sol = tangential.solve(G1, nu1, G2, h0, d, a, model=model)
-    C = float(sol.compliance)
+    C = float(representable_result(sol.compliance, names, values))
     diag = sol.diagnostics
     return TangentialLaw(
         inputs=TangentialInputs(G1=float(G1), nu1=float(nu1), G2=float(G2), a=float(a), h0=float(h0),
@@ -323,5 +341,5 @@ def tangential_law(G1, nu1, G2, a, h0, d, model="vector") -> TangentialLaw:
         accurate=Accurate(compliance=C, error_estimate=float(diag.error_estimate),
                           tolerance=float(diag.resolution["tol"]), converged=bool(diag.converged)),
         **_fast_laws("tangential", G1, nu1, G2, h0, d, a),
-        spring_stiffness=_springs(C, closed.best),
+        spring_stiffness=_springs(C, closed.best, names, values),
     )

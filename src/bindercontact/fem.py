@@ -71,8 +71,25 @@ from functools import lru_cache
 import numpy as np
 import scipy.sparse.linalg as spl
 
-from ._checks import as_float_array, broadcast, choice, particle_modulus, poisson_ratio, positive, shape_parameter
-from .fem_mesh import JointMesh, MaterialSystem, Resolution, assemble_material_system, build_mesh, resolution_from
+from ._checks import (
+    as_float_array,
+    broadcast,
+    choice,
+    particle_modulus,
+    poisson_ratio,
+    positive,
+    representable_result,
+    shape_parameter,
+)
+from .fem_mesh import (
+    JointMesh,
+    MaterialSystem,
+    Resolution,
+    assemble_material_system,
+    build_mesh,
+    check_supported,
+    resolution_from,
+)
 from .fem_tangential import tangential_compliance as tangential_compliance
 from .fem_tangential import tangential_compliance_with_error as tangential_compliance_with_error
 from .moduli import constrained_modulus as constrained_modulus
@@ -308,12 +325,18 @@ def solve(E1, nu1, G2, nu2, h0, d, a=1.0, **resolution) -> FEMSolution:
     d = _one("d", shape_parameter(d))
     res = resolution_from(**resolution)
     rigid = bool(np.isposinf(E1))
-    system = _system(h0 / a, d, res, True, not rigid)
+    with np.errstate(all="ignore"):  # ratios outside float64 are refused by check_supported
+        h, stiffness = h0 / a, np.inf if rigid else float(shear_modulus(E1, nu1)) / G2
+    check_supported(h, stiffness, f"E1/G2={E1 / G2!r}")
+    system = _system(h, d, res, True, not rigid)
     moduli = {"binder": (1.0, nu2)}
     if not rigid:
-        moduli["particle"] = (float(shear_modulus(E1, nu1)) / G2, nu1)
+        moduli["particle"] = (stiffness, nu1)
     sol = _solve(system, moduli, nu1, res, "rigid" if rigid else "joint")
-    return replace(sol, compliance=sol.compliance / (a * G2), modulus_unit=G2)
+    with np.errstate(all="ignore"):
+        C = sol.compliance / (a * G2)
+    C = float(representable_result(C, ("E1", "nu1", "G2", "nu2", "h0", "d", "a"), (E1, nu1, G2, nu2, h0, d, a)))
+    return replace(sol, compliance=C, modulus_unit=G2)
 
 
 def solve_punch(E1, nu1, a=1.0, interface="frictionless", **resolution) -> FEMSolution:

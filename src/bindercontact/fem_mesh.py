@@ -49,6 +49,53 @@ def resolution_from(**resolution) -> Resolution:
     return Resolution(**resolution)
 
 
+# ---------------------------------------------------------- supported range ---
+#: h0/a where the FEM serves: below it the binder's elements (size h0/n_layer) make one
+#: solve cost more than 4 s (2 s at 2e-3, 4 s at 1e-3 with the estimate's second mesh;
+#: 11 s at 5e-4, 50 s at 2e-4); above it the two-mesh estimate no longer covers the
+#: error (h0/a = 5: estimate 8.4e-5, change to a finer mesh 3.8e-5; 30: 4.6e-5 against
+#: 5.6e-4). Measured at E1/M2 = 10, nu1 = 0.2, nu2 = 0.3, d = 0.25, normal problem.
+H0_RANGE = (1e-3, 5.0)
+
+#: G1/G2 (particle over binder shear modulus) where the FEM serves; a rigid particle
+#: (G1 = inf) is solved without the particle. Above 1e6 round-off in the solve grows
+#: past the two-mesh estimate (normal, h0/a = 0.1: at E1/M2 = 1e7 the compliance is off the
+#: rigid-particle limit by 9.9e-6 with an estimate of 9.1e-6; at 1e10, 2.3e-3; at 1e12,
+#: 0.79 with an estimate of 0.39); at 1e6 normal and tangential agree with the rigid
+#: limit plus the particle part to 1e-6. Below 1e-9 the soft particle's results drift
+#: (tangential: 4e-6 from 1e-6 to 1e-9, 3.5e-5 at 1e-10).
+STIFFNESS_RANGE = (1e-9, 1e6)
+
+
+def supported(h0_over_a, G1_over_G2) -> np.ndarray:
+    """Elementwise: the joint is in the FEM's supported range (see :func:`check_supported`)."""
+    h, g = np.asarray(h0_over_a, float), np.asarray(G1_over_G2, float)
+    return ((H0_RANGE[0] <= h) & (h <= H0_RANGE[1])
+            & (np.isposinf(g) | ((STIFFNESS_RANGE[0] <= g) & (g <= STIFFNESS_RANGE[1]))))
+
+
+def range_text() -> str:
+    """The supported range, for messages."""
+    return f"h0/a in [{H0_RANGE[0]:g}, {H0_RANGE[1]:g}], G1/G2 in [{STIFFNESS_RANGE[0]:g}, {STIFFNESS_RANGE[1]:g}]"
+
+
+def check_supported(h0_over_a: float, G1_over_G2: float, stiffness_label: str) -> None:
+    """Raise ValueError unless the joint is in the FEM's supported range (:data:`H0_RANGE`,
+    :data:`STIFFNESS_RANGE`, or a rigid particle); ``stiffness_label`` names the ratio
+    as the caller's inputs give it (for instance E1/G2; empty: G1/G2 itself)."""
+    lo, hi = H0_RANGE
+    if not (lo <= h0_over_a <= hi):
+        raise ValueError(f"h0/a={h0_over_a!r} is outside the FEM's supported range (allowed: h0/a in "
+                         f"[{lo:g}, {hi:g}], where its error estimate was verified and a solve takes "
+                         "at most a few seconds)")
+    lo, hi = STIFFNESS_RANGE
+    if not (np.isposinf(G1_over_G2) or lo <= G1_over_G2 <= hi):
+        prefix = f"{stiffness_label}: " if stiffness_label else ""
+        raise ValueError(f"{prefix}particle over binder shear modulus G1/G2={G1_over_G2!r} is "
+                         f"outside the FEM's supported range (allowed: G1/G2 in [{lo:g}, {hi:g}], where "
+                         "its error estimate was verified, or inf for a rigid particle)")
+
+
 # -------------------------------------------------------------------- mesh -----
 @dataclass
 class JointMesh:

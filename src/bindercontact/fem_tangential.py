@@ -89,8 +89,16 @@ from functools import lru_cache
 import numpy as np
 import scipy.sparse.linalg as spl
 
-from ._checks import broadcast, choice, particle_modulus, poisson_ratio, positive, shape_parameter
-from .fem_mesh import JointMesh, MaterialSystem, Resolution, assemble_material_system, build_mesh, resolution_from
+from ._checks import broadcast, choice, particle_modulus, poisson_ratio, positive, representable_result, shape_parameter
+from .fem_mesh import (
+    JointMesh,
+    MaterialSystem,
+    Resolution,
+    assemble_material_system,
+    build_mesh,
+    check_supported,
+    resolution_from,
+)
 from .moduli import lame_lambda
 
 DISC_INTERFACES = ("bonded", "frictionless")
@@ -294,10 +302,13 @@ def solve(G1, nu1, G2, nu2, h0, d, a=1.0, **resolution) -> TangentialFEMSolution
     d = float(shape_parameter(d))
     res = resolution_from(**resolution)
     rigid = bool(np.isposinf(G1))
-    system = _system(h0 / a, d, res, True, not rigid)
+    with np.errstate(all="ignore"):  # ratios outside float64 are refused by check_supported
+        h, stiffness = h0 / a, G1 / G2
+    check_supported(h, stiffness, "")
+    system = _system(h, d, res, True, not rigid)
     moduli = {"binder": (1.0, nu2)}
     if not rigid:
-        moduli["particle"] = (G1 / G2, nu1)
+        moduli["particle"] = (stiffness, nu1)
     K = _stiffness(system, moduli)
     fixed = [_dofs(system, ["axis_binder", "axis_particle"], c) for c in ("u^2", "u^3")]
     fixed += [_dofs(system, ["base"], c) for c in ("u^1", "u^2")]
@@ -315,7 +326,10 @@ def solve(G1, nu1, G2, nu2, h0, d, a=1.0, **resolution) -> TangentialFEMSolution
         u, f, T, s, work_far = _solve_balanced(system, K, fixed, nu1, 0.0)
         delta = (float(f @ u) - work_far * G2 / G1) / T
         sol = TangentialFEMSolution(delta / T, delta, T, s, T - 1.0, K.shape[0], system.mesh.mesh.t.shape[1])
-    return replace(sol, compliance=sol.compliance / (a * G2))
+    with np.errstate(all="ignore"):
+        C = sol.compliance / (a * G2)
+    C = float(representable_result(C, ("G1", "nu1", "G2", "nu2", "h0", "d", "a"), (G1, nu1, G2, nu2, h0, d, a)))
+    return replace(sol, compliance=C)
 
 
 def solve_disc(nu, interface="bonded", **resolution) -> np.ndarray:
@@ -363,7 +377,7 @@ def tangential_compliance(G1, nu1, G2, nu2, h0, d, a=1.0, **resolution) -> np.nd
     eq. (1). Units 1/(length * modulus). ``resolution``: keywords of
     :class:`bindercontact.fem_mesh.Resolution`.
     """
-    G1 = np.asarray(G1, dtype=float)
+    G1 = particle_modulus("G1", G1)
     arrays = broadcast(G1=np.where(np.isposinf(G1), 1.0, G1), nu1=poisson_ratio("nu1", nu1),
                        G2=positive("G2", G2), nu2=poisson_ratio("nu2", nu2), h0=positive("h0", h0),
                        d=shape_parameter(d), a=positive("a", a))
