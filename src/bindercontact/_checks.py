@@ -217,7 +217,8 @@ def representable_result(value, names, arrays, what: str = "compliance") -> np.n
         v = float(value.ravel()[i])
         problem = ("is not finite" if not np.isfinite(v) else "is negative" if v < 0.0
                    else "underflows float64")
-        raise ValueError(f"{what} {v!r} {problem} at {where}{at} (allowed: inputs whose {what} is a normal "
+        short = what.split(" = ")[0]
+        raise ValueError(f"{what} {v!r} {problem} at {where}{at} (allowed: inputs whose {short} is a normal "
                          f"positive float64, in [{TINY:.3g}, {HUGE:.3g}]; rescale the units)")
     return value if value.ndim else value[()]
 

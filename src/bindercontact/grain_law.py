@@ -33,8 +33,10 @@ from __future__ import annotations
 import warnings
 from dataclasses import asdict, dataclass
 
+import numpy as np
+
 from . import closed_form, dvorkin, spheres
-from ._checks import ToleranceWarning, scalar
+from ._checks import ToleranceWarning, flag, representable_result, scalar
 
 __all__ = ["GrainInputs", "GrainClosedForm", "DvorkinComparison", "GrainLaw", "normal_grain_law",
            "tangential_grain_law"]
@@ -127,32 +129,45 @@ class GrainLaw:
 
 def _dvorkin(problem, M1, nu1, M2, R, a, C) -> DvorkinComparison:
     alpha = a / R
-    if problem == "normal":
-        lam, exact = float(dvorkin.normal_lambda(M1, nu1, M2)), float(dvorkin.normal_factor(C, R, M2))
-        implied = dvorkin.normal_compliance_from_factor
-    else:
-        lam, exact = float(dvorkin.shear_lambda(M1, M2)), float(dvorkin.shear_factor(C, R, M2))
-        implied = dvorkin.shear_compliance_from_factor
-    fitted = dvorkin.fitted_factor(problem, M1, nu1, M2, alpha)
+    with np.errstate(all="ignore"):  # a factor outside float64 is refused below
+        if problem == "normal":
+            lam, exact = float(dvorkin.normal_lambda(M1, nu1, M2)), float(dvorkin.normal_factor(C, R, M2))
+            implied = dvorkin.normal_compliance_from_factor
+        else:
+            lam, exact = float(dvorkin.shear_lambda(M1, M2)), float(dvorkin.shear_factor(C, R, M2))
+            implied = dvorkin.shear_compliance_from_factor
+        try:  # open_petro_elastic's fit in Python floats: a power of an extreme Lambda overflows
+            fitted = dvorkin.fitted_factor(problem, M1, nu1, M2, alpha)
+        except (OverflowError, ZeroDivisionError):
+            fitted = float("nan")
+        fitted_C = float(implied(fitted, R, M2)) if fitted > 0 else None
+        error = float(np.float64(fitted) / exact - 1.0)
+    if not all(np.isfinite(v) for v in (lam, exact, fitted, error, 1.0 if fitted_C is None else fitted_C)):
+        raise ValueError(f"Dvorkin's comparison is not finite at Lambda={lam!r}, alpha=a/R={alpha!r} (exact factor "
+                         f"{exact!r}, fitted {fitted!r}; allowed: inputs where Lambda and Dvorkin's fit are finite "
+                         "float64, or with_dvorkin=False)")
     lo_l, hi_l = dvorkin.COMPARED_LAMBDA
     lo_a, hi_a = dvorkin.COMPARED_ALPHA
     return DvorkinComparison(
         Lambda=lam, alpha=alpha, inside_mapped_box=bool(lo_l <= lam <= hi_l and lo_a <= alpha <= hi_a),
         exact_factor=exact, fitted_factor=fitted,
-        fitted_compliance=float(implied(fitted, R, M2)) if fitted > 0 else None,
-        fit_error=fitted / exact - 1.0)
+        fitted_compliance=fitted_C, fit_error=error)
 
 
 def _grain_law(problem, solver, particle_term, M1, nu1, M2, R, a, h0, gap, with_dvorkin) -> GrainLaw:
     M1, nu1, M2, R, a, h0 = (scalar(n, v, "the law takes a scalar per input, one grain pair") for n, v in
                              (("M1", M1), ("nu1", nu1), ("M2", M2), ("R", R), ("a", a), ("h0", h0)))
+    with_dvorkin = flag("with_dvorkin", with_dvorkin)
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", ToleranceWarning)
         sol = solver(M1, nu1, M2, R, a, h0, gap=gap)
     C = float(sol.compliance)
     binder = float(spheres.rigid_particle_compliance(M2, R, a, h0, gap))
-    particle = float(particle_term(M1, nu1, a))
-    best = binder + particle
+    names, values = ("M1", "nu1", "M2", "R", "a", "h0"), (M1, nu1, M2, R, a, h0)
+    with np.errstate(all="ignore"):
+        particle = float(representable_result(particle_term(M1, nu1, a), names, values, "particle compliance C2"))
+        best = binder + particle
+        springs = [float(representable_result(0.5 / c, names, values, "spring stiffness")) for c in (C, best)]
     return GrainLaw(
         problem=problem,
         inputs=GrainInputs(M1=M1, nu1=nu1, M2=M2, R=R, a=a, h0=h0, gap=gap,
@@ -160,7 +175,7 @@ def _grain_law(problem, solver, particle_term, M1, nu1, M2, R, a, h0, gap, with_
         closed_form=GrainClosedForm(best=best, binder=binder, particle=particle),
         accurate=GrainAccurate(compliance=C, error_estimate=float(sol.error_estimate),
                                tolerance=float(sol.resolution["tol"]), converged=bool(sol.converged)),
-        spring_stiffness=GrainSprings(accurate=0.5 / C, closed_form_best=0.5 / best),
+        spring_stiffness=GrainSprings(*springs),
         dvorkin=_dvorkin(problem, M1, nu1, M2, R, a, C) if h0 == 0.0 and with_dvorkin else None)
 
 

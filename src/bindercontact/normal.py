@@ -89,6 +89,7 @@ from ._checks import (
     integer,
     poisson_ratio,
     positive,
+    representable_result,
     shape_parameter,
 )
 from ._linalg import condition_number
@@ -126,7 +127,10 @@ def binder_parameter(E1, nu1, E2, h0, a=1.0) -> np.ndarray:
     """
     E1, E2, h0, a = positive("E1", E1), positive("E2", E2), positive("h0", h0), positive("a", a)
     nu1 = poisson_ratio("nu1", nu1)
-    return np.pi * h0 * E1 / ((1.0 - nu1**2) * a * E2)
+    with np.errstate(all="ignore"):  # over- and underflow are reported by representable_result
+        eps = np.pi * h0 * E1 / ((1.0 - nu1**2) * a * E2)
+    return representable_result(eps, ("E1", "nu1", "E2", "h0", "a"), (E1, nu1, E2, h0, a),
+                                "binder parameter eps = pi h0 E1/((1 - nu1^2) a E2)")
 
 
 def _inputs(E1, nu1, E2, h0, d, a):
@@ -203,7 +207,11 @@ def load_moment(op: DiscreteOperator, eps, d) -> np.ndarray:
 
 
 def _compliance_from_moment(Q, E1, nu1, a):
-    return (1.0 - nu1**2) / (2.0 * np.pi**2 * a * E1 * Q)
+    """C = (1 - nu1^2)/(2 pi^2 a E1 Q) from the load moment Q of the dimensionless problem,
+    refused where it over- or underflows float64."""
+    with np.errstate(all="ignore"):
+        C = (1.0 - nu1**2) / (2.0 * np.pi**2 * a * E1 * Q)
+    return representable_result(C, ("E1", "nu1", "a"), (E1, nu1, a))
 
 
 def compliance_from_operator(op: DiscreteOperator, E1, nu1, E2, h0, d, a=1.0) -> np.ndarray:

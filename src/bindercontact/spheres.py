@@ -88,6 +88,8 @@ from functools import lru_cache
 import numpy as np
 
 from ._checks import (
+    HUGE,
+    TINY,
     ToleranceWarning,
     as_float_array,
     broadcast,
@@ -97,6 +99,7 @@ from ._checks import (
     nonnegative,
     poisson_ratio,
     positive,
+    representable_result,
     scalar,
 )
 from .cerruti import ring_kernel_L, ring_kernel_T
@@ -222,9 +225,24 @@ def half_gap(r, R, h0=0.0, gap: str = "sphere") -> np.ndarray:
     if beyond.any():
         raise ValueError(f"r={float(r[beyond].flat[0])!r} is out of range "
                          f"(allowed: 0 <= r <= R = {float(R[beyond].flat[0])!r})")
+    return h0 + _gap_rise(r, R, gap)
+
+
+def _gap_rise(r, R, gap):
+    """h(r) - h0 = r^2/(R + sqrt(R^2 - r^2)) (sphere; the root as R sqrt((1 - r/R)(1 + r/R)),
+    which does not overflow for large R) or r^2/(2R) (parabolic)."""
     if gap == "parabolic":
-        return h0 + r * r / (2.0 * R)
-    return h0 + r * r / (R + np.sqrt((R - r) * (R + r)))
+        return r * r / (2.0 * R)
+    q = r / R
+    return r * q / (1.0 + np.sqrt((1.0 - q) * (1.0 + q)))
+
+
+def _log1p_minus(x):
+    """ln(1 + x) - x for x >= 0, without cancellation for small x (series below 1e-3)."""
+    x = np.asarray(x, dtype=float)
+    small = x < 1e-3
+    series = x * x * (-1.0 / 2.0 + x * (1.0 / 3.0 + x * (-1.0 / 4.0 + x * (1.0 / 5.0 - x / 6.0))))
+    return np.where(small, series, np.log1p(np.where(small, 0.0, x)) - x)
 
 
 def _geometry(R, a, h0, gap):
@@ -307,7 +325,15 @@ def _solve(problem, coefficient, nu, scale, resolution, check, label):
     """Solve one problem; ``C = scale / moment``."""
     res = make_resolution(resolution)
     start = time.perf_counter()
+    with np.errstate(all="ignore"):
+        finite = np.all(np.isfinite(coefficient(make_mesh(*res.mesh_key).nodes)))
+    if not finite:
+        raise ValueError(f"the sphere-gap {problem} binder coefficient overflows at {label} (allowed: inputs whose "
+                         "stiffness ratio times h/a is a finite float64)")
     moment, density, mesh = _moment(problem, res, coefficient, nu)
+    if not (np.isfinite(moment) and moment > 0.0):
+        raise ValueError(f"the sphere-gap {problem} system has no usable solution at {label} (load moment "
+                         f"{moment!r}; allowed: inputs whose binder coefficient is a finite float64)")
     err, converged, second = float("nan"), None, None
     if check:
         second = res.second()
@@ -318,7 +344,12 @@ def _solve(problem, coefficient, nu, scale, resolution, check, label):
             warnings.warn(f"sphere-gap {problem} solve: error estimate {err:.2e} exceeds tol={res.tol:.1e} "
                           f"({label}); refine the resolution", category, stacklevel=3)
     coeff = coefficient(mesh.nodes)
-    return SphereSolution(problem, scale / moment, *frozen(mesh.nodes.copy(), density, coeff), asdict(res), err,
+    with np.errstate(all="ignore"):
+        C = scale / moment
+    if not (TINY <= C <= HUGE):
+        raise ValueError(f"compliance {C!r} is not a normal positive float64 at {label} (allowed: inputs whose "
+                         "compliance is a normal positive float64; rescale the units)")
+    return SphereSolution(problem, C, *frozen(mesh.nodes.copy(), density, coeff), asdict(res), err,
                           converged, time.perf_counter() - start, density.size, mesh)
 
 
@@ -331,8 +362,9 @@ def solve_normal(E1, nu1, E2, R, a, h0=0.0, gap: str = "sphere", resolution=None
     v = _scalars(E1=positive("E1", E1), nu1=poisson_ratio("nu1", nu1), E2=positive("E2", E2))
     R, a, h0 = (float(t) for t in _geometry(*_scalars(R=R, a=a, h0=h0).values(), gap))
     E1, nu1, E2 = v["E1"], v["nu1"], v["E2"]
-    factor = np.pi * E1 / ((1.0 - nu1**2) * E2)
-    scale = (1.0 - nu1**2) / (2.0 * np.pi**2 * a * E1)
+    with np.errstate(all="ignore"):  # an overflow is refused by _solve
+        factor = np.pi * E1 / ((1.0 - nu1**2) * E2)
+        scale = (1.0 - nu1**2) / (2.0 * np.pi**2 * a * E1)
     return _solve("normal", lambda x: factor * _profile(x, R, a, h0, gap), nu1, scale, resolution, check,
                   f"E1/E2 = {E1 / E2:.3g}, a/R = {a / R:.3g}, h0/a = {h0 / a:.3g}, gap = {gap}")
 
@@ -343,7 +375,8 @@ def solve_tangential(G1, nu1, G2, R, a, h0=0.0, gap: str = "sphere", resolution=
     v = _scalars(G1=positive("G1", G1), nu1=poisson_ratio("nu1", nu1), G2=positive("G2", G2))
     R, a, h0 = (float(t) for t in _geometry(*_scalars(R=R, a=a, h0=h0).values(), gap))
     G1, nu1, G2 = v["G1"], v["nu1"], v["G2"]
-    scale = 1.0 / (2.0 * np.pi * a * G1)
+    with np.errstate(all="ignore"):  # an overflow is refused by _solve
+        scale = 1.0 / (2.0 * np.pi * a * G1)
     return _solve("tangential", lambda x: (G1 / G2) * _profile(x, R, a, h0, gap), nu1, scale, resolution, check,
                   f"G1/G2 = {G1 / G2:.3g}, a/R = {a / R:.3g}, h0/a = {h0 / a:.3g}, gap = {gap}")
 
@@ -400,9 +433,13 @@ def rigid_particle_compliance(E2, R, a, h0, gap: str = "sphere") -> np.ndarray:
     """
     E2 = positive("E2", E2)
     R, a, h0 = _geometry(R, a, h0, gap)
-    ha = half_gap(a, R, h0, gap)
-    with np.errstate(divide="ignore"):
-        log_ratio = np.log(ha / h0)
-    integral = R * log_ratio if gap == "parabolic" else (h0 + R) * log_ratio - (ha - h0)
-    with np.errstate(divide="ignore"):
-        return np.where(h0 == 0.0, 0.0, 1.0 / (2.0 * np.pi * E2 * integral))
+    with np.errstate(all="ignore"):  # h0 = 0 gives 0 below; a bad result is refused
+        x = _gap_rise(a, R, gap) / h0  # h(a)/h0 - 1
+        # (h0 + R) ln(1 + x) - (h(a) - h0) = R ln(1 + x) + h0 (ln(1 + x) - x): no cancellation
+        integral = R * np.log1p(x) + (0.0 if gap == "parabolic" else h0 * _log1p_minus(x))
+        C1 = 1.0 / (2.0 * np.pi * E2 * integral)
+    touching = h0 == 0.0
+    if not touching.all():
+        representable_result(np.where(touching, 1.0, C1), ("E2", "R", "a", "h0"), (E2, R, a, h0),
+                             "binder compliance C1")
+    return np.where(touching, 0.0, C1)

@@ -76,6 +76,7 @@ from ._checks import (
     integer,
     poisson_ratio,
     positive,
+    representable_result,
     shape_parameter,
 )
 from ._linalg import BlockTridiagonal
@@ -374,10 +375,14 @@ def solve(G1, nu1, G2, h0, d, a=1.0, model: str = "vector", check: bool = True,
     G1, nu1, G2, h0, d, a = (float(v) for v in vals)
     res = make_resolution(**resolution)
     start = time.perf_counter()
-    kappa = G1 * h0 / (G2 * a)
+    names, values = ("G1", "nu1", "G2", "h0", "d", "a"), (G1, nu1, G2, h0, d, a)
+    with np.errstate(all="ignore"):  # over- and underflow are reported by representable_result
+        kappa = G1 * h0 / (G2 * a)
+    kappa = float(representable_result(kappa, names, values, "binder parameter kappa = G1 h0/(G2 a)"))
     s, mesh, cond = _solve_modes(model, res, kappa, d, nu1, want_condition=True)
     force = 2.0 * np.pi * np.dot(mesh.weights * mesh.nodes, s[0])
-    C = 1.0 / (a * G1 * force)
+    with np.errstate(all="ignore"):
+        C = float(representable_result(1.0 / (a * G1 * force), names, values))
     err, converged, coarse = float("nan"), None, None
     if check:
         coarse = res.second()
