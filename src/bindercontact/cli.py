@@ -29,6 +29,7 @@ import textwrap
 from pathlib import Path
 
 from . import contact_law, grain_law
+from ._checks import tolerance
 from .cli_chosen import format_chosen
 from .cli_grains import GAP_TEXT, GRAIN_KEYS, format_grains
 from .cli_laws import NORMAL_KEYS, TANGENTIAL_KEYS, TANGENTIAL_MODELS, UNITS, format_normal, format_tangential
@@ -78,11 +79,30 @@ class _Parser(argparse.ArgumentParser):
         self.exit(2, f"{self.prog}: error: {message} (see {self.prog} --help)\n")
 
 
+class _Once(argparse.Action):
+    """Store an option's value, refusing the option a second time (argparse keeps the last)."""
+
+    def __call__(self, parser, namespace, values, option_string=None):
+        given = namespace.__dict__.setdefault("_given", set())
+        if self.dest in given:
+            parser.error(f"{option_string} is given twice (allowed: each option once)")
+        given.add(self.dest)
+        setattr(namespace, self.dest, values)
+
+
 def _real(text: str) -> float:
     try:
         return float(text)
     except ValueError:
         raise argparse.ArgumentTypeError(f"{text!r} is not a real number (allowed: finite reals)") from None
+
+
+def _rtol(text: str) -> float:
+    """--rtol: a relative tolerance in (0, 1) (:func:`bindercontact._checks.tolerance`)."""
+    try:
+        return tolerance("rtol", _real(text))
+    except ValueError as exc:
+        raise argparse.ArgumentTypeError(str(exc)) from None
 
 
 def _conventions_help(symbols, notes: str) -> str:
@@ -110,14 +130,14 @@ def _law_parser(sub, name, help_text, conventions_text, keys, law_args):
     p.set_defaults(law_parser=p)
     for flag, text in law_args:
         # h0 and d describe the paper's profile; with --R (grains) h0 is optional and d derived
-        p.add_argument(f"--{flag}", type=_real, required=flag not in GEOMETRY_FLAGS, default=None,
+        p.add_argument(f"--{flag}", type=_real, action=_Once, required=flag not in GEOMETRY_FLAGS, default=None,
                        metavar=flag.upper(), help=text)
-    p.add_argument("--R", type=_real, default=None, metavar="R",
+    p.add_argument("--R", type=_real, action=_Once, default=None, metavar="R",
                    help="grain radius: the law of two bonded spheres (a <= R), h0 = 0 (touching grains, with "
                         "Dvorkin's contact-cement factor beside it) unless --h0 is given, d = a^2/(2 R h0) derived")
-    p.add_argument("--gap", choices=tuple(GAP_TEXT), default="sphere",
+    p.add_argument("--gap", choices=tuple(GAP_TEXT), action=_Once, default="sphere",
                    help="with --R, the half-gap: " + "; ".join(f"{k}: {v}" for k, v in GAP_TEXT.items()))
-    p.add_argument("--units", choices=tuple(UNITS), default="SI",
+    p.add_argument("--units", choices=tuple(UNITS), action=_Once, default="SI",
                    help="unit labels of the text output: SI (Pa, m, m/N, N/m; default) or consistent")
     p.add_argument("--json", action="store_true", help="print one JSON object (keys below) instead of text")
     return p
@@ -163,7 +183,7 @@ def _run_law(args, parser, compute, fmt) -> int:
 
 
 def _rtol_argument(p) -> None:
-    p.add_argument("--rtol", type=_real, default=None, metavar="RTOL",
+    p.add_argument("--rtol", type=_rtol, action=_Once, default=None, metavar="RTOL",
                    help="serve the cheapest model (closed form, corrected, interpolated, edge-aware binder model, "
                         "FEM) whose relative error bound against full elasticity is <= RTOL; needs --nu2")
 
@@ -209,7 +229,7 @@ def build_parser() -> argparse.ArgumentParser:
                         ("h0", "binder thickness on the axis, particle to mid-plane"),
                         ("d", "shape parameter of eq. (1), 0 <= d < 1"),
                     ])
-    n.add_argument("--nu2", type=_real, default=None, metavar="NU2",
+    n.add_argument("--nu2", type=_real, action=_Once, default=None, metavar="NU2",
                    help="binder Poisson ratio, -1 < nu2 < 0.5 (optional)")
     n.add_argument("--fem", action="store_true",
                    help="also solve the joint by finite elements (needs --nu2; a second or two)")
@@ -221,6 +241,9 @@ def build_parser() -> argparse.ArgumentParser:
                                                                              a.gap))
         if args.fem and args.nu2 is None:
             n.error("--fem needs --nu2, the binder's Poisson ratio (allowed: -1 < nu2 < 0.5)")
+        if args.fem and args.rtol is not None:
+            n.error("--fem cannot be combined with --rtol (with --rtol the law picks its model, FEM "
+                    "where no cheaper one meets RTOL; without it, --fem adds the FEM check)")
         if args.rtol is not None:
             return _run_chosen(args, n, lambda a: contact_law.normal(a.E1, a.nu1, a.E2, a.h0, a.d, a.a, nu2=a.nu2,
                                                                       rtol=a.rtol))
@@ -237,10 +260,10 @@ def build_parser() -> argparse.ArgumentParser:
                         ("h0", "binder thickness on the axis, particle to mid-plane"),
                         ("d", "shape parameter of eq. (1), 0 <= d < 1"),
                     ])
-    t.add_argument("--model", choices=tuple(TANGENTIAL_MODELS), default="vector",
+    t.add_argument("--model", choices=tuple(TANGENTIAL_MODELS), action=_Once, default="vector",
                    help="vector: both traction components, full Cerruti tensor (default); "
                         "scalar: eq. (12) as posed")
-    t.add_argument("--nu2", type=_real, default=None, metavar="NU2",
+    t.add_argument("--nu2", type=_real, action=_Once, default=None, metavar="NU2",
                    help="binder Poisson ratio, -1 < nu2 < 0.5 (used with --rtol)")
     _rtol_argument(t)
 
