@@ -45,7 +45,8 @@ NORMAL_KEYS = {
     "accurate.tolerance": "the tolerance the estimate is held to",
     "accurate.converged": "error_estimate <= tolerance",
     "interpolated.compliance": "eq. (7) from its interpolation table (closed_form estimate 'interpolated')",
-    "interpolated.error_bound": "its validated relative error bound against the accurate solver",
+    "interpolated.error_bound": "its validated relative error bound against the accurate solver at the table's "
+                                "reference resolution (against accurate.compliance: plus accurate.error_estimate)",
     "corrected.compliance": "corrected closed form, C1z + C2z times a fitted correction (estimate 'corrected')",
     "corrected.error_bound": "its validated relative error bound against the accurate solver",
     "spring_stiffness.accurate": "1/(2 C) with C of eq. (7)",
@@ -85,7 +86,8 @@ TANGENTIAL_KEYS = {
     "accurate.tolerance": "the tolerance the estimate is held to",
     "accurate.converged": "error_estimate <= tolerance",
     "interpolated.compliance": "vector model from its interpolation table (whatever --model)",
-    "interpolated.error_bound": "its validated relative error bound against the accurate vector model",
+    "interpolated.error_bound": "its validated relative error bound against the accurate vector model at the "
+                                "table's reference resolution (against accurate.compliance: plus its estimate)",
     "corrected.compliance": "corrected closed form of the vector model, C1x + C2x times a fitted correction",
     "corrected.error_bound": "its validated relative error bound against the accurate vector model",
     "spring_stiffness.accurate": "1/(2 C) with C of the accurate solution",

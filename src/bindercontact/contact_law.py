@@ -78,7 +78,9 @@ class Accurate:
 class FastLaw:
     """A fast law's value (:mod:`bindercontact.interpolated`, :mod:`bindercontact.corrected`):
     ``compliance`` (length/force) and ``error_bound``, the law's validated relative
-    error bound against the accurate solver (package data, dimensionless)."""
+    error bound against the accurate solver at the tables' reference resolution
+    (package data, dimensionless; against ``accurate``, at the solver's default
+    resolution, add ``accurate.error_estimate``)."""
 
     compliance: float
     error_bound: float

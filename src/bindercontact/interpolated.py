@@ -40,7 +40,12 @@ Error bound
 Each value comes with the table's validated relative error bound, ``error_bound``
 in the table file: twice the largest error against the accurate solver on seeded
 held-out random points, rounded up to one significant digit
-(:mod:`bindercontact.table_validation`). The points cover the box E1/E2 (or G1/G2)
+(:mod:`bindercontact.table_validation`). The reference is the solver at the
+validation's reference resolution (``validation_design["reference"]`` in the file:
+levels = order = 16 for eq. (7), 20 base levels for the vector model), finer than the
+solvers' defaults; against a solver at its default resolution the bound holds up to
+that solver's own error (its estimate is held to 1e-10 for eq. (7), 1e-8 for the
+vector model, and can exceed the table's bound). The points cover the box E1/E2 (or G1/G2)
 in [1e-6, 1e6], h0/a in [1e-3, 10], d in [0, 0.999], nu1 in [0, 0.499] (a quarter
 of them on its faces), the whole input domain (d up to 0.99999, nu1 from -0.999),
 eps below and above the table's ends, and the piece edges at the corners of d and
