@@ -155,10 +155,11 @@ def _choose(problem, cheap, C_int, fast_layer, ratio, nu1, nu2, h0, d, a, G2, rt
                  f"{'E1/E2' if problem == 'normal' else 'G1/G2'}={float(ratio[i]):.4g})")
         if np.isnan(bounds["fem"][i]):
             raise ToleranceNotMet(f"rtol={rtol!r} is not met at {where}: no cheaper model meets it and the joint is "
-                                  f"outside the FEM's supported range ({fem_range_text()}); outside the layer "
-                                  "model's validated box no model's bound is known; ask for a larger rtol")
+                                  "outside the FEM's supported range; outside the layer model's validated box no "
+                                  f"model's bound is known (allowed: joints with {fem_range_text()}, or a larger "
+                                  "rtol)")
         raise ToleranceNotMet(f"rtol={rtol!r} is not met at {where}: FEM's error estimate there is "
-                              f"{float(bounds['fem'][i]):.3g}; ask for a larger rtol")
+                              f"{float(bounds['fem'][i]):.3g} (allowed: rtol above it)")
     note = ("each element served by the cheapest model whose bound (numerical plus modelling error against full "
             f"elasticity) is <= rtol = {rtol:g}")
     return ChosenLaw(C, 1.0 / (2.0 * C), err, model, bounds, rtol, True, note)

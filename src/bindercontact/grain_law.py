@@ -155,15 +155,16 @@ def _dvorkin(problem, M1, nu1, M2, R, a, C) -> DvorkinComparison:
 
 
 def _grain_law(problem, solver, particle_term, M1, nu1, M2, R, a, h0, gap, with_dvorkin) -> GrainLaw:
+    moduli = ("E1", "E2") if problem == "normal" else ("G1", "G2")
     M1, nu1, M2, R, a, h0 = (scalar(n, v, "the law takes a scalar per input, one grain pair") for n, v in
-                             (("M1", M1), ("nu1", nu1), ("M2", M2), ("R", R), ("a", a), ("h0", h0)))
+                             ((moduli[0], M1), ("nu1", nu1), (moduli[1], M2), ("R", R), ("a", a), ("h0", h0)))
     with_dvorkin = flag("with_dvorkin", with_dvorkin)
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", ToleranceWarning)
         sol = solver(M1, nu1, M2, R, a, h0, gap=gap)
     C = float(sol.compliance)
     binder = float(spheres.rigid_particle_compliance(M2, R, a, h0, gap))
-    names, values = ("M1", "nu1", "M2", "R", "a", "h0"), (M1, nu1, M2, R, a, h0)
+    names, values = (moduli[0], "nu1", moduli[1], "R", "a", "h0"), (M1, nu1, M2, R, a, h0)
     with np.errstate(all="ignore"):
         particle = float(representable_result(particle_term(M1, nu1, a), names, values, "particle compliance C2"))
         best = binder + particle

@@ -91,7 +91,15 @@ from functools import lru_cache
 import numpy as np
 from scipy.linalg import cho_solve_banded, cholesky_banded
 
-from ._checks import broadcast, integer, particle_modulus, poisson_ratio, positive, shape_parameter
+from ._checks import (
+    broadcast,
+    integer,
+    particle_modulus,
+    poisson_ratio,
+    positive,
+    representable_result,
+    shape_parameter,
+)
 from .layer_basis import panel_basis
 from .layer_energy import banded_to_dense, field_dofs, fixed_dofs, layer_parts, surface_loads
 from .layer_halfspace import compliance_matrix, halfspace_parts
@@ -180,17 +188,33 @@ def _inputs(E1, nu1, G2, nu2, h0, d, a):
                      a=positive("a", a))
 
 
-def pointwise_compliance(dimensionless, arrays, modes, lens_modes, res) -> np.ndarray:
+def pointwise_compliance(dimensionless, arrays, modes, lens_modes, res, modulus: str = "E1") -> np.ndarray:
     """C = dimensionless(M1/G2, nu1, nu2, h0/a, d, modes, lens_modes, res)/(a G2), one solve
     for each element of the broadcast ``arrays`` (M1, nu1, G2, nu2, h0, d, a), M1 the
-    particle's modulus (E1 normal, G1 tangential)."""
-    M1, nu1, G2, nu2, h0, d, a = (x.ravel() for x in arrays)
+    particle's modulus, named ``modulus`` (E1 normal, G1 tangential). Ratios and results
+    outside float64, and systems that are not definite in float64, raise ValueError."""
+    names = (modulus, "nu1", "G2", "nu2", "h0", "d", "a")
+    flat = [x.ravel() for x in arrays]
+    M1, nu1, G2, nu2, h0, d, a = flat
+    with np.errstate(all="ignore"):  # ratios outside float64 are refused just below
+        stiffness, thickness = M1 / G2, h0 / a
+    representable_result(np.where(np.isposinf(M1), 1.0, stiffness), names, flat, f"stiffness ratio {modulus}/G2")
+    representable_result(thickness, names, flat, "thickness ratio h0/a")
     out = np.empty(M1.size)
     for i in range(M1.size):
-        C = dimensionless(float(M1[i] / G2[i]), float(nu1[i]), float(nu2[i]), float(h0[i] / a[i]), float(d[i]),
-                          modes, lens_modes, res)
-        out[i] = C / (a[i] * G2[i])
-    return out.reshape(arrays[0].shape)
+        try:
+            with np.errstate(all="ignore"):  # an overflow in the assembly ends in the errors caught here
+                C = dimensionless(float(stiffness[i]), float(nu1[i]), float(nu2[i]), float(thickness[i]),
+                                  float(d[i]), modes, lens_modes, res)
+        except (np.linalg.LinAlgError, ValueError) as exc:  # not definite, or not finite, in float64
+            where = ", ".join(f"{n}={float(x[i])!r}" for n, x in zip(names, flat))
+            raise ValueError(f"the layer model's system is not positive definite in float64 at {where} "
+                             f"({modulus}/G2={float(stiffness[i]):.3g}, h0/a={float(thickness[i]):.3g}; {exc}; "
+                             "allowed: joints it can factorise; its bound is validated only in the box "
+                             "bindercontact.envelope.BOX)") from None
+        with np.errstate(all="ignore"):
+            out[i] = C / (a[i] * G2[i])
+    return representable_result(out, names, flat).reshape(arrays[0].shape)
 
 
 def normal_compliance(E1, nu1, G2, nu2, h0, d, a=1.0, modes=DEFAULT_MODES, lens_modes=DEFAULT_LENS_MODES,

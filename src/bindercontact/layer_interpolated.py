@@ -72,7 +72,7 @@ from itertools import combinations
 import numpy as np
 
 from . import chebyshev, interpolated
-from ._checks import broadcast, poisson_ratio
+from ._checks import broadcast, poisson_ratio, representable_result
 
 PROBLEMS = ("normal", "tangential")
 #: The table's axes, in the order of its coefficient array.
@@ -212,10 +212,13 @@ def _law(problem, reduced, first, nu1, second, h0, d, a, nu2, table):
                                                          second=np.asarray(second, float), h0=np.asarray(h0, float),
                                                          d=np.asarray(d, float), a=np.asarray(a, float), nu2=nu2,
                                                          C=C_red)
-    with np.errstate(invalid="ignore"):
+    with np.errstate(all="ignore"):  # ratios outside float64 lie outside the box: NaN bound
         factor, bound = table.correction_and_bound(h0 / a, nu2, first / second, d, nu1)
-    C = C_red * factor
-    return (C if C.ndim else C[()]), (bound if bound.ndim else bound[()])
+        C = C_red * factor
+    moduli = ("E1", "E2") if problem == "normal" else ("G1", "G2")
+    C = representable_result(C, (moduli[0], "nu1", moduli[1], "h0", "d", "a", "nu2"), (first, nu1, second, h0, d, a,
+                                                                                          nu2))
+    return C, (bound if bound.ndim else bound[()])
 
 
 def normal_compliance_with_bound(E1, nu1, E2, h0, d, a, nu2, table=None):

@@ -173,7 +173,7 @@ def tangential_compliance(G1, nu1, G2, nu2, h0, d, a=1.0, modes=DEFAULT_MODES, l
     modes = integer("modes", modes, 0, 12)
     lens_modes = integer("lens_modes", lens_modes, 0, 6)
     return pointwise_compliance(_dimensionless, _inputs(G1, nu1, G2, nu2, h0, d, a), modes, lens_modes,
-                                _resolution(resolution))
+                                _resolution(resolution), modulus="G1")
 
 
 def tangential_compliance_with_error(G1, nu1, G2, nu2, h0, d, a=1.0, modes=DEFAULT_MODES,
