@@ -14,7 +14,9 @@ that served each element. Models, cheapest first (:data:`MODELS`):
   model times a tabulated correction (:mod:`bindercontact.layer_interpolated`);
 * ``layer``: the edge-aware binder model (:mod:`bindercontact.layer`,
   :mod:`bindercontact.layer_tangential`), about 20 ms a contact;
-* ``fem``: full elasticity (:mod:`bindercontact.fem`), 0.5-7 s a contact.
+* ``fem``: full elasticity (:mod:`bindercontact.fem`), 0.5-7 s a contact, offered only in
+  its supported range (h0/a in [1e-3, 5], G1/G2 in [1e-9, 1e6],
+  :func:`bindercontact.fem_mesh.supported`), where its error estimate was verified.
 
 Bounds (relative, dimensionless). The first three differ from the reduced model by a
 numerical error ``e_n`` known exactly per contact (``|C/C_interpolated - 1|`` plus the
@@ -26,7 +28,9 @@ bound, :func:`bindercontact.layer_interpolated.normal_compliance_with_bound`). T
 :func:`bindercontact.envelope.layer_bound` of its mode estimate; FEM's its two-mesh
 error estimate. The envelope and the layer bound are validated only in the layer
 model's box (:data:`bindercontact.envelope.BOX`); outside it the cheap models', the
-tabulated layer model's and the layer's bounds are NaN (unknown) and only FEM can serve a tolerance.
+tabulated layer model's and the layer's bounds are NaN (unknown) and only FEM can serve a tolerance,
+inside its supported range; elsewhere :class:`ToleranceNotMet` names the element and the
+ranges. ``rtol`` is a real number in (0, 1).
 
 Without ``nu2`` the modelling error is unknown: the interpolated law serves, ``error``
 is NaN and ``modelling_error_known`` is False; ``rtol`` then raises. With ``nu2`` and

@@ -58,6 +58,14 @@ Checks against exact results (tests/test_fem.py): the frictionless rigid punch,
 (kappa - 1)/(8 G1 a ln kappa), kappa = 3 - 4 nu1; the rigid particle with nu2 = 0 and
 d = 0, exactly h0/(pi a^2 2 G2) = C1z.
 
+Supported range (:data:`bindercontact.fem_mesh.H0_RANGE`, :data:`~bindercontact.fem_mesh.STIFFNESS_RANGE`):
+h0/a in [1e-3, 5] and G1/G2 in [1e-9, 1e6] (or a rigid particle), where the two-mesh
+estimate was measured to cover the error and a solve takes seconds; outside it
+:func:`solve` raises ValueError (stiffer particles: round-off outgrows the estimate, at
+E1/M2 = 1e10 an error of 2.3e-3 against the rigid-particle limit; thinner binders:
+minutes a solve; h0/a = 30: the estimate 4.6e-5 against a change of 5.6e-4 to a finer
+mesh).
+
 Units: any consistent set (moduli in Pa, lengths in m -> compliance in m/N). The
 work is done in units of a and of the binder's (or, for a punch, the particle's)
 shear modulus and scaled back.
