@@ -375,3 +375,18 @@ def test_command_line_in_a_fresh_process_prints_no_traceback_or_warning():
                               timeout=240)
         assert proc.returncode == 2, proc.stderr
         assert len(proc.stderr.splitlines()) == 1 and "Traceback" not in proc.stderr, proc.stderr
+
+
+# ------------------------------------------------------------- determinism ---
+@pytest.mark.parametrize("law", [interpolated.normal_compliance, corrected.normal_compliance,
+                                 interpolated.tangential_compliance, corrected.tangential_compliance])
+def test_a_point_alone_and_inside_an_array_agree_to_rounding(law):
+    """Matrix products of different shapes round differently: measured <= 4.4e-16 relative
+    over 200 points; held here to 1e-15, an order below the laws' bounds (8e-15 and up)."""
+    rng = np.random.default_rng(0)
+    n = 50
+    args = (10 ** rng.uniform(8, 12, n), rng.uniform(0, 0.4, n), 10 ** rng.uniform(8, 10, n),
+            10 ** rng.uniform(-6, -3, n), rng.uniform(0, 0.9, n), 1e-3)
+    together = law(*args)
+    alone = np.array([law(*(x[i] if np.ndim(x) else x for x in args)) for i in range(n)])
+    assert np.max(np.abs(alone / together - 1.0)) <= 1e-15

@@ -45,7 +45,10 @@ validation's reference resolution (``validation_design["reference"]`` in the fil
 levels = order = 16 for eq. (7), 20 base levels for the vector model), finer than the
 solvers' defaults; against a solver at its default resolution the bound holds up to
 that solver's own error (its estimate is held to 1e-10 for eq. (7), 1e-8 for the
-vector model, and can exceed the table's bound). The points cover the box E1/E2 (or G1/G2)
+vector model, and can exceed the table's bound). A point evaluated alone and inside an
+array can differ in the last bits (the Chebyshev sums are matrix products whose
+rounding depends on their shape: measured at most 4.4e-16 relative over 200 random
+points), far below the bound. The points cover the box E1/E2 (or G1/G2)
 in [1e-6, 1e6], h0/a in [1e-3, 10], d in [0, 0.999], nu1 in [0, 0.499] (a quarter
 of them on its faces), the whole input domain (d up to 0.99999, nu1 from -0.999),
 eps below and above the table's ends, and the piece edges at the corners of d and

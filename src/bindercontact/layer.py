@@ -80,7 +80,10 @@ Accuracy and cost (measured in ``tests/test_layer.py`` and the ``adequacy_layer`
 dataset): the Ritz kinematics make the layer too stiff, so C approaches the
 elastic value from below as ``modes`` grows; ``normal_compliance_with_error``
 returns C at ``modes`` with the estimate ``|C(modes) - C(modes - 2)|/C``. The
-resolution's own error is below 3e-5 at the defaults. Units: any consistent set
+resolution's own error is below 3e-5 at the defaults. Round-off: the systems' condition
+reaches ~6e10 (near-incompressible binders), so C depends on the BLAS's blocking at the
+level of 1e-12 (one thread against two: 1.9e-12 at most over 12 random solves of the
+box), far below the mode estimate. Units: any consistent set
 (work in units of a and G2); C in length/force.
 """
 
