@@ -390,3 +390,35 @@ def test_a_point_alone_and_inside_an_array_agree_to_rounding(law):
     together = law(*args)
     alone = np.array([law(*(x[i] if np.ndim(x) else x for x in args)) for i in range(n)])
     assert np.max(np.abs(alone / together - 1.0)) <= 1e-15
+
+
+# ---------------------------------------------- thin binders below the box ---
+@pytest.mark.parametrize("h", [1e-3, 5e-3])
+def test_thin_normal_binders_are_served_by_the_cheap_models_without_fem(h):
+    """Below the box (h0/a < 0.01) the normal envelope is held at the box's thin face down
+    to h0/a = 1e-3: the reduced model serves with a finite bound, in closed-form time."""
+    from bindercontact import envelope
+    law = contact_law.normal(70e9, 0.2, 2e9, h * 1e-3, 0.25, 1e-3, nu2=0.3, rtol=0.06)
+    assert law.model in ("closed_form", "corrected", "interpolated")
+    assert np.isfinite(law.error) and law.error <= 0.06
+    assert envelope.modelling_bound("normal", h, 0.3, 35.0, 0.25, 0.2) == envelope.modelling_bound(
+        "normal", 0.01, 0.3, 35.0, 0.25, 0.2)
+    assert np.isnan(envelope.modelling_bound("normal", 0.9e-3, 0.3, 35.0, 0.25, 0.2))
+    assert np.isnan(envelope.modelling_bound("tangential", h, 0.3, 35.0, 0.25, 0.2))
+
+
+@pytest.mark.slow
+@pytest.mark.timeout(600)
+@pytest.mark.parametrize("nu2, ratio, d, nu1", [(0.0, 0.01, 0.5, 0.0), (0.0, 0.01, 0.9, 0.2),
+                                                (0.45, 100.0, 0.9, 0.2), (0.45, 100.0, 0.5, 0.4)])
+def test_thin_normal_envelope_covers_fem(nu2, ratio, d, nu1):
+    """The reduced model (7) against FEM at h0/a = 5e-3 and 1e-3 (the thin extension's
+    worst cases measured: soft particles, where the error falls slowest, and the
+    near-incompressible stiff corner): its error plus FEM's estimate stays below the bound."""
+    from bindercontact import envelope, moduli
+    M2 = float(moduli.constrained_modulus(1.0, nu2))
+    for h in (5e-3, 1e-3):
+        C_red = float(interpolated.normal_compliance(ratio * M2, nu1, M2, h, d, 1.0))
+        C_fem, est = fem.normal_compliance_with_error(ratio * M2, nu1, 1.0, nu2, h, d, 1.0)
+        error = abs(C_red / float(C_fem) - 1.0) + float(est)
+        assert error <= envelope.modelling_bound("normal", h, nu2, ratio, d, nu1)
