@@ -52,6 +52,12 @@ _MODULI = {"normal": ("E1", "grain Young's modulus", "E2", "binder constrained m
            "tangential": ("G1", "grain shear modulus", "G2", "binder shear modulus", "St")}
 
 
+
+def _percent(x: float) -> str:
+    """A relative error in percent: two decimals up to 1000 %, three significant digits beyond
+    (a fit far outside its range is off by many orders of magnitude)."""
+    return f"{x:+.2%}" if abs(x) < 10.0 else f"{100.0 * x:+.3g}%"
+
 def _dvorkin_lines(dv: dict, name: str, comp: str) -> list[str]:
     box = "inside" if dv["inside_mapped_box"] else "OUTSIDE"
     fitted = "none (the fit is not positive)" if dv["fitted_compliance"] is None else _g(dv["fitted_compliance"]) + comp
@@ -60,7 +66,7 @@ def _dvorkin_lines(dv: dict, name: str, comp: str) -> list[str]:
         *_rows([(f"Lambda = {_g(dv['Lambda'])}, alpha = a/R = {_g(dv['alpha'])}",
                  f"{box} the mapped box Lambda in [0.01, 10], alpha in [0.02, 0.6]"),
                 (f"{name} exact (from the accurate C)", _g(dv["exact_factor"])),
-                (f"{name} Dvorkin's fit", f"{_g(dv['fitted_factor'])} (fit/exact - 1 = {dv['fit_error']:+.2%})"),
+                (f"{name} Dvorkin's fit", f"{_g(dv['fitted_factor'])} (fit/exact - 1 = {_percent(dv['fit_error'])})"),
                 ("compliance the fit stands for", fitted)]),
     ]
 
