@@ -394,9 +394,9 @@ def test_a_point_alone_and_inside_an_array_agree_to_rounding(law):
 
 # ---------------------------------------------- thin binders below the box ---
 @pytest.mark.parametrize("h", [1e-3, 5e-3])
-def test_thin_normal_binders_are_served_by_the_cheap_models_without_fem(h):
-    """Below the box (h0/a < 0.01) the normal envelope is held at the box's thin face down
-    to h0/a = 1e-3: the reduced model serves with a finite bound, in closed-form time."""
+def test_thin_binders_are_served_by_the_cheap_models_without_fem(h):
+    """Below the box (h0/a < 0.01) the envelope is held at the box's thin face down to
+    h0/a = 1e-3: the reduced model serves with a finite bound, in closed-form time."""
     from bindercontact import envelope
     law = contact_law.normal(70e9, 0.2, 2e9, h * 1e-3, 0.25, 1e-3, nu2=0.3, rtol=0.06)
     assert law.model in ("closed_form", "corrected", "interpolated")
@@ -404,7 +404,8 @@ def test_thin_normal_binders_are_served_by_the_cheap_models_without_fem(h):
     assert envelope.modelling_bound("normal", h, 0.3, 35.0, 0.25, 0.2) == envelope.modelling_bound(
         "normal", 0.01, 0.3, 35.0, 0.25, 0.2)
     assert np.isnan(envelope.modelling_bound("normal", 0.9e-3, 0.3, 35.0, 0.25, 0.2))
-    assert np.isnan(envelope.modelling_bound("tangential", h, 0.3, 35.0, 0.25, 0.2))
+    tangential = contact_law.tangential(29e9, 0.2, 6e8, h * 1e-3, 0.25, 1e-3, nu2=0.3, rtol=0.06)
+    assert tangential.model in ("closed_form", "corrected", "interpolated") and tangential.error <= 0.06
 
 
 @pytest.mark.slow
@@ -422,3 +423,16 @@ def test_thin_normal_envelope_covers_fem(nu2, ratio, d, nu1):
         C_fem, est = fem.normal_compliance_with_error(ratio * M2, nu1, 1.0, nu2, h, d, 1.0)
         error = abs(C_red / float(C_fem) - 1.0) + float(est)
         assert error <= envelope.modelling_bound("normal", h, nu2, ratio, d, nu1)
+
+
+@pytest.mark.slow
+@pytest.mark.timeout(600)
+@pytest.mark.parametrize("nu2, ratio, d, nu1", [(0.0, 100.0, 0.9, 0.2), (0.3, 0.01, 0.5, 0.0)])
+def test_thin_tangential_envelope_covers_fem(nu2, ratio, d, nu1):
+    """The vector model against mode-1 FEM at h0/a = 5e-3 and 1e-3 (the worst measured)."""
+    from bindercontact import envelope
+    for h in (5e-3, 1e-3):
+        C_red = float(interpolated.tangential_compliance(ratio, nu1, 1.0, h, d, 1.0))
+        C_fem, est = fem.tangential_compliance_with_error(ratio, nu1, 1.0, nu2, h, d, 1.0)
+        error = abs(C_red / float(C_fem) - 1.0) + float(est)
+        assert error <= envelope.modelling_bound("tangential", h, nu2, ratio, d, nu1)

@@ -27,8 +27,8 @@ elasticity (its table's bound against the layer model combined with the tabulate
 bound, :func:`bindercontact.layer_interpolated.normal_compliance_with_bound`). The layer model's bound is
 :func:`bindercontact.envelope.layer_bound` of its mode estimate; FEM's its two-mesh
 error estimate. The envelope and the layer bound are validated only in the layer
-model's box (:data:`bindercontact.envelope.BOX`), the envelope also (normal problem) for thin
-binders down to h0/a = :data:`bindercontact.envelope.THIN_H0`; outside it the cheap models', the
+model's box (:data:`bindercontact.envelope.BOX`), the envelope also for thin binders down
+to h0/a = :data:`bindercontact.envelope.THIN_H0`; outside it the cheap models', the
 tabulated layer model's and the layer's bounds are NaN (unknown) and only FEM can serve a tolerance,
 inside its supported range; elsewhere :class:`ToleranceNotMet` names the element and the
 ranges. ``rtol`` is a real number in (0, 1).

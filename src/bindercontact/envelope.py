@@ -18,11 +18,11 @@ package data (``data/envelope/<problem>.npz``) written by the replication pipeli
 random points of the box against the layer model and on the layer model's held-out
 FEM points; a point above the envelope is a defect of the table, not of the point.
 
-The bound is defined inside the layer model's validated box (:data:`BOX`) and, for the
-normal problem's thin binders, below it down to h0/a = :data:`THIN_H0` (the thinnest
-binder the FEM reference reaches in seconds a solve): there the envelope is held at its
-value on the box's thin face, h0/a = 0.01 (:func:`modelling_bound`). Elsewhere it is NaN
-(unknown; the tangential thin extension is not validated). All quantities dimensionless.
+The bound is defined inside the layer model's validated box (:data:`BOX`) and, for thin
+binders, below it down to h0/a = :data:`THIN_H0` (the thinnest binder the FEM reference
+reaches in seconds a solve): there the envelope is held at its value on the box's thin
+face, h0/a = 0.01 (:func:`modelling_bound`). Elsewhere it is NaN (unknown). All
+quantities dimensionless.
 """
 
 from __future__ import annotations
@@ -46,14 +46,15 @@ LAYER_FLOOR = 1e-4
 PROBLEMS = ("normal", "tangential")
 
 
-#: Thinnest binder (h0/a) served by the normal envelope below the box. Between it and the
-#: box the reduced model's error falls as the binder thins (the free edge's zone, of width
-#: ~h0, and the interface shear it carries shrink; slowest for soft particles, E1/M2 = 0.01:
-#: 3.6 % at h0/a = 0.01, 1.2 % at 1e-3), so the envelope is held at the box's thin face.
-#: Checked against FEM at h0/a = 5e-3, 2e-3, 1e-3 on 26 (nu2, ratio, d, nu1) combinations
-#: spanning the box (70 FEM solves): |C_red/C_fem - 1| + FEM's estimate is at most 0.54 of
-#: the bound (nu2 = 0, E1/M2 = 0.01, d = 0.5, nu1 = 0, h0/a = 5e-3); tests/test_fuzz_edges.py
-#: (slow) repeats the worst cases.
+#: Thinnest binder (h0/a) served by the envelope below the box. Between it and the box the
+#: reduced model's error falls as the binder thins (the free edge's zone, of width ~h0,
+#: and the interface shear it carries shrink; slowest for soft particles, normal, E1/M2 =
+#: 0.01: 3.6 % at h0/a = 0.01, 1.2 % at 1e-3), so the envelope is held at the box's thin
+#: face. Checked against FEM at h0/a = 5e-3, 2e-3, 1e-3 on (nu2, ratio, d, nu1) combinations
+#: spanning the box, |C_red/C_fem - 1| + FEM's estimate against the bound: normal, 26
+#: combinations (70 solves), at most 0.54 of it (nu2 = 0, E1/M2 = 0.01, d = 0.5, nu1 = 0,
+#: h0/a = 5e-3); tangential, 16 combinations (36 solves), at most 0.15 (nu2 = 0,
+#: G1/G2 = 100, d = 0.9, h0/a = 5e-3). tests/test_fuzz_edges.py (slow) repeats the worst.
 THIN_H0 = 1e-3
 
 
@@ -151,8 +152,7 @@ def modelling_bound(problem: str, h0_over_a, nu2, ratio, d, nu1, table=None) -> 
     table = load_table(problem) if table is None else table
     h = np.asarray(h0_over_a, float)
     face = BOX["h0"][0]
-    if problem == "normal":  # thin binders: the box's thin face
-        h = np.where(_between(h, THIN_H0, face), np.maximum(h, face), h)
+    h = np.where(_between(h, THIN_H0, face), np.maximum(h, face), h)  # thin binders: the box's thin face
     with np.errstate(divide="ignore", invalid="ignore"):
         b = cell_bound(table, h, nu2, np.log10(ratio))
     return np.where(in_box(h, nu2, ratio, d, nu1), b, np.nan)
