@@ -15,7 +15,9 @@ that served each element. Models, cheapest first (:data:`MODELS`):
 * ``layer``: the edge-aware binder model (:mod:`bindercontact.layer`,
   :mod:`bindercontact.layer_tangential`), about 20 ms a contact;
 * ``fem``: full elasticity (:mod:`bindercontact.fem`), seconds a contact
-  (:data:`FEM_SECONDS`); run only with ``allow_fem=True``.
+  (:data:`FEM_SECONDS`); run only with ``allow_fem=True``, and offered only in its
+  supported range (h0/a in [1e-3, 5], G1/G2 in [1e-9, 1e6],
+  :func:`bindercontact.fem_mesh.supported`), where its error estimate was verified.
 
 Bounds (relative, dimensionless). The first three differ from the reduced model by a
 numerical error ``e_n`` known exactly per contact (``|C/C_interpolated - 1|`` plus the
@@ -26,8 +28,11 @@ elasticity (its table's bound against the layer model combined with the tabulate
 bound, :func:`bindercontact.layer_interpolated.normal_compliance_with_bound`). The layer model's bound is
 :func:`bindercontact.envelope.layer_bound` of its mode estimate; FEM's its two-mesh
 error estimate. The envelope and the layer bound are validated only in the layer
-model's box (:data:`bindercontact.envelope.BOX`); outside it the cheap models', the
-tabulated layer model's and the layer's bounds are NaN (unknown) and only FEM can serve a tolerance.
+model's box (:data:`bindercontact.envelope.BOX`), the envelope also for thin binders down
+to h0/a = :data:`bindercontact.envelope.THIN_H0`; outside it the cheap models', the
+tabulated layer model's and the layer's bounds are NaN (unknown) and only FEM can serve a tolerance,
+inside its supported range; elsewhere :class:`ToleranceNotMet` names the element and the
+ranges. ``rtol`` is a real number in (0, 1).
 
 Without ``nu2`` the modelling error is unknown: the interpolated law serves, ``error``
 is NaN and ``modelling_error_known`` is False; ``rtol`` then raises. With ``nu2`` and
@@ -57,7 +62,9 @@ from functools import partial
 import numpy as np
 
 from . import closed_form, corrected, envelope, interpolated, layer, layer_interpolated, layer_tangential, moduli
-from ._checks import broadcast, flag, poisson_ratio, positive, shape_parameter
+from ._checks import broadcast, flag, poisson_ratio, positive, shape_parameter, tolerance
+from .fem_mesh import range_text as fem_range_text
+from .fem_mesh import supported as fem_supported
 
 #: The models, cheapest first.
 MODELS = ("closed_form", "corrected", "interpolated", "layer_interpolated", "layer", "fem")
@@ -132,10 +139,7 @@ def _rtol(rtol, nu2):
     if nu2 is None:
         raise ValueError("rtol needs nu2, the binder's Poisson ratio: without it the modelling error of every "
                          "model but FEM is unknown (pass nu2=...)")
-    r = float(rtol)
-    if not (np.isfinite(r) and r > 0):
-        raise ValueError(f"rtol={rtol!r} is not a positive finite number")
-    return r
+    return tolerance("rtol", rtol)
 
 
 def _most_accurate(values, bounds, shape) -> ChosenLaw:
@@ -179,7 +183,10 @@ def _choose(problem, cheap, C_int, fast_layer, ratio, nu1, nu2, h0, d, a, G2, rt
         open_ &= ~ok
     for name in ("layer", "fem"):
         bounds[name] = np.full(shape, np.nan)
-        todo = open_ & envelope.in_box(h0 / a, nu2, ratio, d, nu1) if name == "layer" else open_.copy()
+        if name == "layer":
+            todo = open_ & envelope.in_box(h0 / a, nu2, ratio, d, nu1)
+        else:
+            todo = open_ & fem_supported(h0 / a, _shear_ratio(problem, ratio, nu1, nu2))
         if not todo.any():
             continue
         if name == "fem" and not allow_fem:
@@ -192,9 +199,16 @@ def _choose(problem, cheap, C_int, fast_layer, ratio, nu1, nu2, h0, d, a, G2, rt
         open_ &= ~ok
     if open_.any():
         i = np.unravel_index(np.flatnonzero(open_)[0], shape)
-        raise ToleranceNotMet(f"rtol={rtol!r} is not met at element {tuple(int(k) for k in i)}: FEM's error "
-                              f"estimate there is {float(bounds['fem'][i]):.3g} (h0/a={float(h0[i] / a[i]):.4g}, "
-                              f"nu2={float(nu2[i])!r}); ask for a larger rtol")
+        element = f"element {tuple(int(k) for k in i)}" if shape else "the joint"
+        where = (f"{element} (h0/a={float(h0[i] / a[i]):.4g}, nu2={float(nu2[i])!r}, "
+                 f"{'E1/E2' if problem == 'normal' else 'G1/G2'}={float(ratio[i]):.4g})")
+        if np.isnan(bounds["fem"][i]):
+            raise ToleranceNotMet(f"rtol={rtol!r} is not met at {where}: no cheaper model meets it and the joint is "
+                                  "outside the FEM's supported range; outside the layer model's validated box no "
+                                  f"model's bound is known (allowed: joints with {fem_range_text()}, or a larger "
+                                  "rtol)")
+        raise ToleranceNotMet(f"rtol={rtol!r} is not met at {where}: FEM's error estimate there is "
+                              f"{float(bounds['fem'][i]):.3g} (allowed: rtol above it)")
     note = ("each element served by the cheapest model whose bound (numerical plus modelling error against full "
             f"elasticity) is <= rtol = {rtol:g}")
     return ChosenLaw(C, 1.0 / (2.0 * C), err, model, bounds, rtol, True, note)
@@ -251,6 +265,13 @@ def _fem_one_by_one(f, args, problem) -> tuple[np.ndarray, np.ndarray]:
             print(f"bindercontact: {k + 1} of {n} FEM solves, {time.perf_counter() - start:.0f} s",
                   file=sys.stderr, flush=True)
     return C, est
+
+
+def _shear_ratio(problem, ratio, nu1, nu2):
+    """G1/G2 from the chooser's stiffness ratio (E1/E2 with E2 constrained, or G1/G2)."""
+    if problem == "tangential":
+        return ratio
+    return ratio * moduli.constrained_modulus(1.0, nu2) / (2.0 * (1.0 + nu1))
 
 
 def _expensive(problem, name, ratio, nu1, nu2, h0, d, a, G2, mask):

@@ -58,6 +58,14 @@ Checks against exact results (tests/test_fem.py): the frictionless rigid punch,
 (kappa - 1)/(8 G1 a ln kappa), kappa = 3 - 4 nu1; the rigid particle with nu2 = 0 and
 d = 0, exactly h0/(pi a^2 2 G2) = C1z.
 
+Supported range (:data:`bindercontact.fem_mesh.H0_RANGE`, :data:`~bindercontact.fem_mesh.STIFFNESS_RANGE`):
+h0/a in [1e-3, 5] and G1/G2 in [1e-9, 1e6] (or a rigid particle), where the two-mesh
+estimate was measured to cover the error and a solve takes seconds; outside it
+:func:`solve` raises ValueError (stiffer particles: round-off outgrows the estimate, at
+E1/M2 = 1e10 an error of 2.3e-3 against the rigid-particle limit; thinner binders:
+minutes a solve; h0/a = 30: the estimate 4.6e-5 against a change of 5.6e-4 to a finer
+mesh).
+
 Units: any consistent set (moduli in Pa, lengths in m -> compliance in m/N). The
 work is done in units of a and of the binder's (or, for a punch, the particle's)
 shear modulus and scaled back.
@@ -71,13 +79,23 @@ from functools import lru_cache
 import numpy as np
 import scipy.sparse.linalg as spl
 
-from ._checks import as_float_array, broadcast, choice, particle_modulus, poisson_ratio, positive, shape_parameter
+from ._checks import (
+    as_float_array,
+    broadcast,
+    choice,
+    particle_modulus,
+    poisson_ratio,
+    positive,
+    representable_result,
+    shape_parameter,
+)
 from .fem_mesh import (
     JointMesh,
     MaterialSystem,
     Resolution,
     assemble_material_system,
     build_mesh,
+    check_supported,
     require_packages,
     resolution_from,
 )
@@ -317,12 +335,18 @@ def solve(E1, nu1, G2, nu2, h0, d, a=1.0, **resolution) -> FEMSolution:
     d = _one("d", shape_parameter(d))
     res = resolution_from(**resolution)
     rigid = bool(np.isposinf(E1))
-    system = _system(h0 / a, d, res, True, not rigid)
+    with np.errstate(all="ignore"):  # ratios outside float64 are refused by check_supported
+        h, stiffness = h0 / a, np.inf if rigid else float(shear_modulus(E1, nu1)) / G2
+    check_supported(h, stiffness, f"E1/G2={E1 / G2!r}")
+    system = _system(h, d, res, True, not rigid)
     moduli = {"binder": (1.0, nu2)}
     if not rigid:
-        moduli["particle"] = (float(shear_modulus(E1, nu1)) / G2, nu1)
+        moduli["particle"] = (stiffness, nu1)
     sol = _solve(system, moduli, nu1, res, "rigid" if rigid else "joint")
-    return replace(sol, compliance=sol.compliance / (a * G2), modulus_unit=G2)
+    with np.errstate(all="ignore"):
+        C = sol.compliance / (a * G2)
+    C = float(representable_result(C, ("E1", "nu1", "G2", "nu2", "h0", "d", "a"), (E1, nu1, G2, nu2, h0, d, a)))
+    return replace(sol, compliance=C, modulus_unit=G2)
 
 
 def solve_punch(E1, nu1, a=1.0, interface="frictionless", **resolution) -> FEMSolution:

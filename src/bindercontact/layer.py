@@ -26,7 +26,9 @@ With :math:`\zeta = z/h(r)` and ``n`` modes (:mod:`bindercontact.layer_energy`),
 (``u_s``, ``v_s`` the displacement of the binder's top; ``n = 1`` is the classical
 parabolic bulge of bonded elastomer layers), and in the lens, with
 :math:`\eta = (z-h)/(H-h)`, linear interpolation between the binder's top and the
-half-space's surface ``(u_h, v_h)`` plus ``m`` bubbles :math:`\eta^j(1-\eta)`.
+half-space's surface ``(u_h, v_h)`` plus ``m`` bubbles :math:`\eta^j(1-\eta)`,
+written in the jump ``u_h - u_s`` across the lens, which keeps the system well
+conditioned as d -> 0 (:mod:`bindercontact.layer_energy`).
 
 Energy functional
 -----------------
@@ -78,7 +80,10 @@ Accuracy and cost (measured in ``tests/test_layer.py`` and the ``adequacy_layer`
 dataset): the Ritz kinematics make the layer too stiff, so C approaches the
 elastic value from below as ``modes`` grows; ``normal_compliance_with_error``
 returns C at ``modes`` with the estimate ``|C(modes) - C(modes - 2)|/C``. The
-resolution's own error is below 3e-5 at the defaults. Units: any consistent set
+resolution's own error is below 3e-5 at the defaults. Round-off: the systems' condition
+reaches ~6e10 (near-incompressible binders), so C depends on the BLAS's blocking at the
+level of 1e-12 (one thread against two: 1.9e-12 at most over 12 random solves of the
+box), far below the mode estimate. Units: any consistent set
 (work in units of a and G2); C in length/force.
 """
 
@@ -89,9 +94,17 @@ from functools import lru_cache
 import numpy as np
 from scipy.linalg import cho_solve_banded, cholesky_banded
 
-from ._checks import broadcast, integer, particle_modulus, poisson_ratio, positive, shape_parameter
+from ._checks import (
+    broadcast,
+    integer,
+    particle_modulus,
+    poisson_ratio,
+    positive,
+    representable_result,
+    shape_parameter,
+)
 from .layer_basis import panel_basis
-from .layer_energy import banded_to_dense, field_dofs, fixed_dofs, layer_parts
+from .layer_energy import banded_to_dense, field_dofs, fixed_dofs, layer_parts, surface_loads
 from .layer_halfspace import compliance_matrix, halfspace_parts
 from .moduli import lame_lambda, shear_modulus
 
@@ -165,10 +178,8 @@ def _dimensionless(E1, nu1, nu2, h0, d, modes, lens_modes, res) -> float:
         return _rigid_particle(parts, nu2)
     G1 = float(shear_modulus(E1, nu1))
     K = _stiffness(parts, nu2, G1, nu1)
-    surface = np.concatenate([field_dofs(parts, name) for name in parts.surface])
-    rhs = np.zeros((K.shape[1], surface.size))
-    rhs[surface, np.arange(surface.size)] = 1.0
-    flexibility = cho_solve_banded((cholesky_banded(K, lower=False), False), rhs)[surface]
+    T = surface_loads(parts)
+    flexibility = T.T @ cho_solve_banded((cholesky_banded(K, lower=False), False), T)
     B, c = _pairing(res)
     A = compliance_matrix(E1, nu1, halfspace_parts(*res)) + B @ flexibility @ B
     return 1.0 / float(c @ np.linalg.solve(A, c))
@@ -180,17 +191,33 @@ def _inputs(E1, nu1, G2, nu2, h0, d, a):
                      a=positive("a", a))
 
 
-def pointwise_compliance(dimensionless, arrays, modes, lens_modes, res) -> np.ndarray:
+def pointwise_compliance(dimensionless, arrays, modes, lens_modes, res, modulus: str = "E1") -> np.ndarray:
     """C = dimensionless(M1/G2, nu1, nu2, h0/a, d, modes, lens_modes, res)/(a G2), one solve
     for each element of the broadcast ``arrays`` (M1, nu1, G2, nu2, h0, d, a), M1 the
-    particle's modulus (E1 normal, G1 tangential)."""
-    M1, nu1, G2, nu2, h0, d, a = (x.ravel() for x in arrays)
+    particle's modulus, named ``modulus`` (E1 normal, G1 tangential). Ratios and results
+    outside float64, and systems that are not definite in float64, raise ValueError."""
+    names = (modulus, "nu1", "G2", "nu2", "h0", "d", "a")
+    flat = [x.ravel() for x in arrays]
+    M1, nu1, G2, nu2, h0, d, a = flat
+    with np.errstate(all="ignore"):  # ratios outside float64 are refused just below
+        stiffness, thickness = M1 / G2, h0 / a
+    representable_result(np.where(np.isposinf(M1), 1.0, stiffness), names, flat, f"stiffness ratio {modulus}/G2")
+    representable_result(thickness, names, flat, "thickness ratio h0/a")
     out = np.empty(M1.size)
     for i in range(M1.size):
-        C = dimensionless(float(M1[i] / G2[i]), float(nu1[i]), float(nu2[i]), float(h0[i] / a[i]), float(d[i]),
-                          modes, lens_modes, res)
-        out[i] = C / (a[i] * G2[i])
-    return out.reshape(arrays[0].shape)
+        try:
+            with np.errstate(all="ignore"):  # an overflow in the assembly ends in the errors caught here
+                C = dimensionless(float(stiffness[i]), float(nu1[i]), float(nu2[i]), float(thickness[i]),
+                                  float(d[i]), modes, lens_modes, res)
+        except (np.linalg.LinAlgError, ValueError) as exc:  # not definite, or not finite, in float64
+            where = ", ".join(f"{n}={float(x[i])!r}" for n, x in zip(names, flat))
+            raise ValueError(f"the layer model's system is not positive definite in float64 at {where} "
+                             f"({modulus}/G2={float(stiffness[i]):.3g}, h0/a={float(thickness[i]):.3g}; {exc}; "
+                             "allowed: joints it can factorise; its bound is validated only in the box "
+                             "bindercontact.envelope.BOX)") from None
+        with np.errstate(all="ignore"):
+            out[i] = C / (a[i] * G2[i])
+    return representable_result(out, names, flat).reshape(arrays[0].shape)
 
 
 def normal_compliance(E1, nu1, G2, nu2, h0, d, a=1.0, modes=DEFAULT_MODES, lens_modes=DEFAULT_LENS_MODES,
