@@ -56,10 +56,9 @@ def test_inside_the_box_one_percent_is_served_at_table_cost():
 
 @settings(max_examples=40, deadline=None)
 @given(h0_over_a=st.floats(0.01, 0.25), nu2=st.floats(0.0, 0.45), log_g2=st.floats(8.4, 9.0),
-       d=st.just(0.0) | st.floats(1e-3, 0.9), nu1=st.floats(0.0, 0.4))
+       d=st.just(0.0) | st.floats(1e-300, 0.9), nu1=st.floats(0.0, 0.4))
 def test_default_tolerance_is_met_everywhere_in_the_box(h0_over_a, nu2, log_g2, d, nu1):
-    """Inside envelope.BOX (both stiffness ratios in [0.01, 100]) rtol = 0.01 is always met without FEM.
-    (0 < d < 1e-3 is left out: the layer model's defect at tiny d, the xfail test below.)"""
+    """Inside envelope.BOX (both stiffness ratios in [0.01, 100]) rtol = 0.01 is always met without FEM."""
     G2_ = 10.0**log_g2
     M2 = float(moduli.constrained_modulus(G2_, nu2))
     G1 = float(moduli.shear_modulus(E1, nu1))
@@ -139,12 +138,10 @@ def test_rtol_with_the_sphere_gap_is_refused():
         bond_springs(E1, NU1, G2=1e8, nu2=0.4, a=1e-3, h0=0.0, R=5e-3)
 
 
-@pytest.mark.xfail(strict=True, raises=(AssertionError, np.linalg.LinAlgError),
-                   reason="known defect of the layer model (bindercontact.layer): for 0 < d << 1 its stiffness "
-                          "matrix loses positive definiteness (d = 5.5e-282 raises LinAlgError) and d = 1e-12 "
-                          "gives C 0.5 % off the d = 0 value; found by the property test above at the box's corner "
-                          "h0/a = 0.25, nu2 = 0.4375, where the tabulated bound (0.013) sends the contact to it")
 def test_layer_model_is_continuous_at_d_zero():
+    """At the box's corner the property test above found (h0/a = 0.25, nu2 = 0.4375), where the
+    tabulated bound sends the contact to the layer model: C(d) tends to C(0) as d -> 0 (the lens
+    is written in its jump, :mod:`bindercontact.layer_energy`)."""
     from bindercontact import layer
 
     args = (60e9, 0.0, 1e9, 0.4375, 0.25e-3)

@@ -112,7 +112,7 @@ def bridge(R1, R2, gap, *, volume=None, a=None, d_max=None) -> Bridge:
         i = int(np.flatnonzero(beyond)[0])
         raise ValueError(f"a={float(a_out.flat[i])!r} at index {i} is out of range (allowed: a <= R_eq = "
                          f"2 R1 R2/(R1 + R2) = {float(R_eq.flat[i])!r}); the binder would wet past the sphere")
-    with np.errstate(divide="ignore"):
+    with np.errstate(divide="ignore", over="ignore"):  # d beyond float64 at a subnormal gap: the touching limit
         d = np.where(h0 > 0.0, a2 / (4.0 * R_star * np.where(h0 > 0.0, h0, 1.0)), np.inf)
     V = 2.0 * np.pi * h0 * a2 + np.pi * a2**2 / (4.0 * R_star)
     return Bridge(h0=h0, a=a_out, d=d, R=R_eq, volume=V, capped=capped)
