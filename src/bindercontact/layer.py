@@ -80,10 +80,13 @@ Accuracy and cost (measured in ``tests/test_layer.py`` and the ``adequacy_layer`
 dataset): the Ritz kinematics make the layer too stiff, so C approaches the
 elastic value from below as ``modes`` grows; ``normal_compliance_with_error``
 returns C at ``modes`` with the estimate ``|C(modes) - C(modes - 2)|/C``. The
-resolution's own error is below 3e-5 at the defaults. Round-off: the systems' condition
-reaches ~6e10 (near-incompressible binders), so C depends on the BLAS's blocking at the
-level of 1e-12 (one thread against two: 1.9e-12 at most over 12 random solves of the
-box), far below the mode estimate. Units: any consistent set
+resolution's own error is below 3e-5 at the defaults. Round-off: the stiffness's condition
+number is 4e7-1e9 over the box and reaches 2.6e9 at thick, soft, nearly incompressible
+binders (Legendre thickness modes, :func:`bindercontact.layer_energy.thickness_modes`;
+the lens in its jump), so C depends on the BLAS kernels and threads at the level of 1e-11
+(q = ln(C/C_reduced) moved by at most 4.0e-11 over every node of the layer tables under
+another kernel, :mod:`bindercontact.replication.reproducibility`), far below the mode
+estimate. Units: any consistent set
 (work in units of a and G2); C in length/force.
 """
 

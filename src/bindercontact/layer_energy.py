@@ -115,7 +115,8 @@ def thickness_modes(zeta, n: int) -> list[tuple]:
     (-1, 1), so the shear and axial-strain energies are nearly diagonal in the modes:
     the monomials' Gram matrix is close to Hilbert's. At n = 4 and three nodes of the
     layer tables the stiffness's condition number fell from 1.6e10-1.1e12 (monomials) to
-    3.6e7-9.5e8 (these modes), what the graded radial basis leaves (a diagonal scaling
+    3.6e7-9.5e8 (these modes; 5e9 to 2.6e9 at the worst node, a thick, soft, nearly
+    incompressible binder), what the graded radial basis leaves (a diagonal scaling
     does not lower it further), and the spread of q = ln(C/C_reduced) over BLAS kernels
     from 3.3e-10 to 1.2e-11 at 40 nodes (:mod:`bindercontact.replication.reproducibility`).
     """

@@ -172,7 +172,7 @@
   statement: "the envelope bounds the reduced normal model's modelling error against full elasticity over the layer model's box"
   paper_value: "not in the paper"
   method: "random points of the box (seed not used to build it): |C_reduced/C_layer - 1| + layer bound; held-out FEM points: |C_reduced/C_fem - 1| + FEM's estimate; both against the package envelope; package data against the rebuild"
-  tolerance: "reproduced if no point exceeds the envelope and every package value equals the rebuild's to 6e-10 absolute (the largest spread measured over BLAS kernels, 5.7e-11, times 10)"
+  tolerance: "reproduced if no point exceeds the envelope and every package value equals the rebuild's to 6e-10 absolute (the largest spread measured over BLAS kernels, 5.5e-11, times 10, rounded up)"
 - id: layer-bound-normal
   stage: adequacy
   set: envelope
@@ -188,7 +188,7 @@
   statement: "the envelope bounds the reduced tangential model's modelling error against full elasticity over the layer model's box"
   paper_value: "not in the paper"
   method: "random points of the box (seed not used to build it): |C_reduced/C_layer - 1| + layer bound; held-out FEM points: |C_reduced/C_fem - 1| + FEM's estimate; both against the package envelope; package data against the rebuild"
-  tolerance: "reproduced if no point exceeds the envelope and every package value equals the rebuild's to 6e-10 absolute (the largest spread measured over BLAS kernels, 5.7e-11, times 10)"
+  tolerance: "reproduced if no point exceeds the envelope and every package value equals the rebuild's to 6e-10 absolute (the largest spread measured over BLAS kernels, 5.5e-11, times 10, rounded up)"
 - id: layer-bound-tangential
   stage: adequacy
   set: envelope
@@ -204,7 +204,7 @@
   statement: "the normal layer model at closed-form cost (reduced model times a tabulated correction) stays within its stated bound of the layer model"
   paper_value: "not in the paper"
   method: "random points of the box (seed not used to build the table or set its bound): |C_table/C_layer - 1| against the table's bound, the layer bound 2 x estimate + 1e-4 against its tabulated value; package coefficients against the rebuild from the node solves"
-  tolerance: "reproduced if every held-out point is within both parts of the bound, the package coefficients equal the rebuild's to 1e-11 and its layer bound nodes to 3e-9 (the largest spreads measured over BLAS kernels, 1.0e-12 and 2.9e-10, times 10)"
+  tolerance: "reproduced if every held-out point is within both parts of the bound, the package coefficients equal the rebuild's to 2e-11 and its layer bound nodes to 2e-9 (the largest spreads measured over BLAS kernels, 1.1e-12 and 1.3e-10, times 10, rounded up)"
 - id: layer-table-tangential
   stage: adequacy
   set: layer_table
@@ -212,7 +212,7 @@
   statement: "the tangential layer model at closed-form cost (reduced model times a tabulated correction) stays within its stated bound of the layer model"
   paper_value: "not in the paper"
   method: "random points of the box (seed not used to build the table or set its bound): |C_table/C_layer - 1| against the table's bound, the layer bound 2 x estimate + 1e-4 against its tabulated value; package coefficients against the rebuild from the node solves"
-  tolerance: "reproduced if every held-out point is within both parts of the bound, the package coefficients equal the rebuild's to 1e-11 and its layer bound nodes to 3e-9 (the largest spreads measured over BLAS kernels, 1.0e-12 and 2.9e-10, times 10)"
+  tolerance: "reproduced if every held-out point is within both parts of the bound, the package coefficients equal the rebuild's to 2e-11 and its layer bound nodes to 2e-9 (the largest spreads measured over BLAS kernels, 1.1e-12 and 1.3e-10, times 10, rounded up)"
 - id: layer-table-cost
   stage: adequacy
   set: layer_table
