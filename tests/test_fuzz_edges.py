@@ -282,13 +282,13 @@ def test_fem_outside_its_supported_range_is_refused_at_once(solver, changes):
 
 def test_chooser_refuses_thin_binders_it_cannot_bound_instead_of_running_fem_for_minutes():
     with pytest.raises(contact_law.ToleranceNotMet) as err:
-        contact_law.normal(70e9, 0.2, 2e9, 1e-7, 0.25, 1e-3, nu2=0.3, rtol=0.01)
+        contact_law.normal(70e9, 0.2, 2e9, h0=1e-7, d=0.25, a=1e-3, nu2=0.3, rtol=0.01)
     _assert_clear(str(err.value), "h0/a=0.0001", "FEM's supported range")
 
 
 def test_chooser_refuses_a_stiff_particle_fem_cannot_bound():
     with pytest.raises(contact_law.ToleranceNotMet) as err:
-        contact_law.normal(1e10 * 2e9, 0.2, 2e9, 1e-4, 0.25, 1e-3, nu2=0.3, rtol=0.01)
+        contact_law.normal(1e10 * 2e9, 0.2, 2e9, h0=1e-4, d=0.25, a=1e-3, nu2=0.3, rtol=0.01)
     _assert_clear(str(err.value), "E1/E2=1e+10", "FEM's supported range")
 
 
@@ -296,8 +296,8 @@ def test_chooser_refuses_a_stiff_particle_fem_cannot_bound():
 @pytest.mark.timeout(300)
 def test_chooser_at_a_vanishing_d_serves_a_bound_that_holds():
     """d = 1e-300 reached the layer model's LinAlgError; now it is the flat joint's value."""
-    law = contact_law.normal(70e9, 0.2, 2e9, 2.2e-4, 1e-300, 1e-3, nu2=0.44, rtol=0.004)
-    flat = contact_law.normal(70e9, 0.2, 2e9, 2.2e-4, 0.0, 1e-3, nu2=0.44, rtol=0.004)
+    law = contact_law.normal(70e9, 0.2, 2e9, h0=2.2e-4, d=1e-300, a=1e-3, nu2=0.44, rtol=0.004, allow_fem=True)
+    flat = contact_law.normal(70e9, 0.2, 2e9, h0=2.2e-4, d=0.0, a=1e-3, nu2=0.44, rtol=0.004, allow_fem=True)
     assert law.model == flat.model
     assert abs(law.compliance / flat.compliance - 1.0) <= 1e-9
     assert np.isfinite(law.error) and law.error <= 0.004
@@ -398,13 +398,13 @@ def test_thin_binders_are_served_by_the_cheap_models_without_fem(h):
     """Below the box (h0/a < 0.01) the envelope is held at the box's thin face down to
     h0/a = 1e-3: the reduced model serves with a finite bound, in closed-form time."""
     from bindercontact import envelope
-    law = contact_law.normal(70e9, 0.2, 2e9, h * 1e-3, 0.25, 1e-3, nu2=0.3, rtol=0.06)
+    law = contact_law.normal(70e9, 0.2, 2e9, h0=h * 1e-3, d=0.25, a=1e-3, nu2=0.3, rtol=0.06)
     assert law.model in ("closed_form", "corrected", "interpolated")
     assert np.isfinite(law.error) and law.error <= 0.06
     assert envelope.modelling_bound("normal", h, 0.3, 35.0, 0.25, 0.2) == envelope.modelling_bound(
         "normal", 0.01, 0.3, 35.0, 0.25, 0.2)
     assert np.isnan(envelope.modelling_bound("normal", 0.9e-3, 0.3, 35.0, 0.25, 0.2))
-    tangential = contact_law.tangential(29e9, 0.2, 6e8, h * 1e-3, 0.25, 1e-3, nu2=0.3, rtol=0.06)
+    tangential = contact_law.tangential(29e9, 0.2, 6e8, h0=h * 1e-3, d=0.25, a=1e-3, nu2=0.3, rtol=0.06)
     assert tangential.model in ("closed_form", "corrected", "interpolated") and tangential.error <= 0.06
 
 
