@@ -248,7 +248,15 @@ def _spring_matrices(b: _Bonds):
     t = np.eye(3) - nn
     kc = b.kn[:, None, None] * nn + b.ks[:, None, None] * t
     kr = b.kr[:, None, None] * t + b.ktw[:, None, None] * nn
-    return sparse.block_diag(list(kc), format="csr"), sparse.block_diag(list(kr), format="csr")
+    return _block_diagonal(kc), _block_diagonal(kr)
+
+
+def _block_diagonal(blocks: np.ndarray) -> sparse.csr_matrix:
+    """The sparse block-diagonal matrix of (m, 3, 3) blocks."""
+    m = len(blocks)
+    rows = np.broadcast_to(3 * np.arange(m)[:, None, None] + np.arange(3)[None, :, None], (m, 3, 3))
+    cols = np.broadcast_to(3 * np.arange(m)[:, None, None] + np.arange(3)[None, None, :], (m, 3, 3))
+    return sparse.csr_matrix((blocks.ravel(), (rows.ravel(), cols.ravel())), shape=(3 * m, 3 * m))
 
 
 def _affine_relative_displacements(b: _Bonds) -> np.ndarray:
