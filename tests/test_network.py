@@ -11,7 +11,7 @@ References, each independent of the solver:
   against the bonds' energy written out here (its gradient by central differences,
   exact for a quadratic energy; perturbations; the affine energy), and against the
   solver's sparse direct solve;
-* YADE (dynamic relaxation of the same network, `tests/test_network_yade.py`).
+* YADE: its dynamic relaxation of the same network (skipped where YADE is missing).
 
 Tolerances: the solves run to rtol = 1e-12 on |K q + G e|/|G e|; results that depend
 on the solve linearly (D, fluctuations) are held to 1e-9 relative, a thousand times
@@ -24,6 +24,7 @@ import numpy as np
 import pytest
 
 from bindercontact.network import effective_stiffness
+from bindercontact.replication.stages.dem import moduli, run_scene, yade_executable
 
 RTOL = 1e-12  # the solves' tolerance
 TOL = 1e-9  # what depends linearly on the solve
@@ -44,7 +45,7 @@ def simple_cubic(cells=3, L=2.1e-3, R=1e-3):
     return pos, np.full(len(pos), R), cells * L, np.array(i), np.array(j)
 
 
-def jittered(cells=3, L=2.1e-3, seed=2, jitter=0.15):
+def jittered(cells=3, L=2.1e-3, seed=2, jitter=0.15, radii=(0.35, 0.5)):
     """A jittered simple cubic lattice, random radii, bonds to the 6 faces' and the 12
     edges' neighbours, random stiffness: a disordered network with no symmetry."""
     rng = np.random.default_rng(seed)
@@ -58,7 +59,7 @@ def jittered(cells=3, L=2.1e-3, seed=2, jitter=0.15):
             i.append(k)
             j.append(number[tuple((v + s) % cells)])
     nb = len(i)
-    radius = L * rng.uniform(0.35, 0.5, len(pos))
+    radius = L * rng.uniform(*radii, len(pos))
     return (pos, radius, cells * L, np.array(i), np.array(j), rng.uniform(1e6, 3e6, nb), rng.uniform(3e5, 1.5e6, nb))
 
 
@@ -284,3 +285,27 @@ def test_bad_options(kwargs, fragments):
         effective_stiffness(*GOOD.values(), **kwargs)
     for fragment in fragments:
         assert fragment in str(err.value)
+
+
+@pytest.mark.skipif(yade_executable() is None, reason="YADE is not installed (make yade installs it)")
+def test_agrees_with_yade_relaxation():
+    """YADE relaxes the same network dynamically (the pipeline's ``load`` scene) to an
+    unbalanced force of 1e-8 at a strain of 1e-6: its normal block of D (from the three
+    uniaxial strains) matches the static solve to first order in the strain (3 |eps| of
+    the largest modulus, as for the FCC lattice in YADE, test_yade_lattice.py)."""
+    # YADE's periodic collider needs every sphere's detection box below half the cell
+    pos, radius, cell, i, j, kn, ks = jittered(cells=5, radii=(0.44, 0.5))
+    strain = -1e-6
+    branch = pos[j] - pos[i]
+    branch -= cell * np.round(branch / cell)
+    reach = np.max(np.linalg.norm(branch, axis=1) / (radius[i] + radius[j]))  # detection factor of every bond
+    job = {"mode": "load", "cell": [cell] * 3, "pos": np.mod(pos, cell).tolist(), "radius": radius.tolist(),
+           "i": i.tolist(), "j": j.tolist(), "kn": kn.tolist(), "ks": ks.tolist(),
+           "detection_factor": 1.01 * reach, "strain": strain, "ramp_steps": 100,
+           "check_interval": 100, "unbalanced": 1e-8, "max_steps": 200000, "damping": 0.7, "dt_safety": 0.5,
+           "density": 2600.0}
+    out = run_scene(job)
+    assert out["bonds"] == len(i) and max(out["unbalanced"]) < 1e-8
+    _, _, D_yade = moduli(out["stress"], out["strain"])
+    D = effective_stiffness(pos, radius, cell, i, j, kn, ks, rtol=RTOL).stiffness[:3, :3]
+    assert np.allclose(D_yade, D, rtol=0, atol=3 * abs(strain) * np.abs(D).max())

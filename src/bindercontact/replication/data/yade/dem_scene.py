@@ -12,7 +12,9 @@ runs this script in a subprocess and reads the result. A job is a JSON object wh
              along each axis in turn (the other strains held at zero) through the
              periodic cell, ramped then held while the particles relax (local
              damping) to a small unbalanced force: returns the Love-Weber stress of
-             each of the three states;
+             each of the three states (the static solve of the same network,
+             :func:`bindercontact.network.effective_stiffness`, gives the same stiffness
+             to first order in the strain);
 ``bond``     two spheres and one bond; the second sphere is moved in tension,
              compression and shear: returns the measured forces and displacements.
 
@@ -157,9 +159,12 @@ def load_scene(job):
         grad[axis, axis] = rate
         O.cell.velGrad = grad
         O.run(job["ramp_steps"], True)
+        # Stopping the cell is enough: YADE removes the mean-field velocity (velGrad change
+        # times position) itself. The velocities must not be zeroed here: the shear
+        # increment of the next step is the relative velocity times dt, which carries the
+        # last ramp step's motion to the shear springs (zeroing it left a spurious shear
+        # preload of order 1/ramp_steps in every bond).
         O.cell.velGrad = Matrix3.Zero
-        for b in O.bodies:
-            b.state.vel = Vector3.Zero
         while True:
             O.run(job["check_interval"], True)
             unb = utils.unbalancedForce()
