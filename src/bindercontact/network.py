@@ -190,8 +190,9 @@ def _cross_matrix(v: np.ndarray) -> np.ndarray:
                      np.stack([-v[..., 1], v[..., 0], z], -1)], -2)
 
 
-def _spanning_spheres(b: _Bonds, n: int, sides: np.ndarray) -> np.ndarray:
-    """True for spheres in a cluster of bonds that wraps around the periodic cell.
+def _spanning_spheres(b: _Bonds, n: int, sides: np.ndarray):
+    """(spanning, label): True for spheres in a cluster of bonds that wraps around the
+    periodic cell, and each sphere's cluster number.
 
     Each cluster is unwrapped along a breadth-first spanning tree (p_j = p_i + l); a bond
     that closes a loop with p_i + l - p_j a nonzero cell period winds around the cell.
@@ -211,7 +212,7 @@ def _spanning_spheres(b: _Bonds, n: int, sides: np.ndarray) -> np.ndarray:
     winding = np.round((unwrapped[b.i] + b.branch - unwrapped[b.j]) / sides)
     wraps = np.zeros(n_comp, dtype=bool)
     wraps[label[b.i[np.any(winding != 0, axis=1)]]] = True
-    return wraps[label]
+    return wraps[label], label
 
 
 def _kinematics(b: _Bonds, n: int):
@@ -326,6 +327,15 @@ def _direct_solver(K, S, T):
     return solve
 
 
+def _solver(method: str, K, lam, vec, kept, label, spanning, rtol: float, maxiter: int | None):
+    """rhs -> (q, iterations) solving K q = rhs on the kept directions (module docstring)."""
+    if method == "direct":
+        solve = _direct_solver(K, _kept_basis(vec, kept), _translations(label, spanning))
+        return lambda rhs: (solve(rhs), 0)
+    M = _block_jacobi(lam, vec, kept)
+    return lambda rhs: _cg(K, M, rhs, rtol, maxiter)
+
+
 def _cg(K, M, rhs, rtol: float, maxiter: int | None):
     """q with K q = rhs by preconditioned conjugate gradients, and the iteration count."""
     count = [0]
@@ -377,8 +387,8 @@ def effective_stiffness(position, radius, cell, id1, id2, kn, ks, *, kr=None, kt
     """The relaxed 6x6 stiffness of a periodic packing of spheres bonded by linear springs.
 
     ``position`` (N, 3) m (wrapped or not), ``radius`` (N,) m, ``cell`` the sides of
-    the orthorhombic periodic cell (3 values, a diagonal 3x3, or one value for a cube; m); bonds between
-    ``id1`` and ``id2`` (0-based sphere indices, each pair once) with normal and shear
+    the orthorhombic periodic cell (3 values, a diagonal 3x3, or one value for a cube;
+    m); bonds between ``id1`` and ``id2`` (0-based sphere indices, each pair once) with normal and shear
     springs ``kn``, ``ks`` (N/m) and optional rolling and twisting springs ``kr``,
     ``ktw`` (N m/rad), scalars or one per bond; ``strain``: strains whose stress and
     fluctuations to return (a Voigt 6-vector with engineering shear, a symmetric 3x3, or
@@ -395,7 +405,7 @@ def effective_stiffness(position, radius, cell, id1, id2, kn, ks, *, kr=None, kt
     n = len(np.asarray(position))
     sides = _cell_sides(cell)
     volume = float(sides.prod())
-    spanning = _spanning_spheres(b, n, sides)
+    spanning, label = _spanning_spheres(b, n, sides)
     keep = spanning[b.i]
     b = _Bonds(**{f: getattr(b, f)[keep] for f in b.__dataclass_fields__})
     B, R = _kinematics(b, n)
@@ -405,12 +415,7 @@ def effective_stiffness(position, radius, cell, id1, id2, kn, ks, *, kr=None, kt
     rhs = -(B.T @ (Kc @ affine))
     lam, vec, kept = _sphere_blocks(K, n)
     kept &= spanning[:, None]
-    graph = sparse.coo_matrix((np.ones(len(b.i)), (b.i, b.j)), shape=(n, n))
-    label = csgraph.connected_components(graph, directed=False)[1]
-    if method == "direct":
-        solve = _direct_solver(K, _kept_basis(vec, kept), _translations(label, spanning))
-    else:
-        M = _block_jacobi(lam, vec, kept)
+    solve = _solver(method, K, lam, vec, kept, label, spanning, rtol, maxiter)
     q = np.zeros((6, 6 * n))
     iterations = np.zeros(6, dtype=int)
     residual = np.zeros(6)
@@ -418,10 +423,7 @@ def effective_stiffness(position, radius, cell, id1, id2, kn, ks, *, kr=None, kt
     for alpha in range(6):
         norm = np.linalg.norm(rhs[:, alpha])
         if norm > 0:
-            if method == "direct":
-                q[alpha] = solve(rhs[:, alpha])
-            else:
-                q[alpha], iterations[alpha] = _cg(K, M, rhs[:, alpha], rtol, maxiter)
+            q[alpha], iterations[alpha] = solve(rhs[:, alpha])
             q[alpha] = _fix_mean_translation(q[alpha], label, spanning)
             residual[alpha] = np.linalg.norm(K @ q[alpha] - rhs[:, alpha]) / norm
         delta = B @ q[alpha] + affine[:, alpha]
