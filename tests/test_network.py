@@ -13,9 +13,12 @@ References, each independent of the solver:
   solver's sparse direct solve;
 * YADE: its dynamic relaxation of the same network (skipped where YADE is missing).
 
-Tolerances: the solves run to rtol = 1e-12 on |K q + G e|/|G e|; results that depend
-on the solve linearly (D, fluctuations) are held to 1e-9 relative, a thousand times
-that, the condition of these small block-Jacobi-preconditioned systems.
+Tolerances: the solves run to rtol = 1e-12 on |K q + G e|/|G e|, so the solution's
+relative error is below the block-Jacobi-preconditioned condition number (5 for the
+jittered network) times that; the sparse direct solve's rounding is bounded by the
+double precision times the condition number of K itself (3.5e6 there: translations
+against rotations of lever arm R), about 1e-9, the tolerance TOL of every result that
+depends linearly on a solve.
 """
 
 import itertools
@@ -27,7 +30,7 @@ from bindercontact.network import effective_stiffness
 from bindercontact.replication.stages.dem import moduli, run_scene, yade_executable
 
 RTOL = 1e-12  # the solves' tolerance
-TOL = 1e-9  # what depends linearly on the solve
+TOL = 1e-9  # eps times the condition number of K: what depends linearly on a solve
 
 
 def simple_cubic(cells=3, L=2.1e-3, R=1e-3):
