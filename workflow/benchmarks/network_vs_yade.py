@@ -2,7 +2,7 @@
 
 Usage:
 
-    python workflow/scripts/network_vs_yade.py results/dem/bridges.nc results/dem/loading
+    python workflow/benchmarks/network_vs_yade.py results/dem/bridges.nc results/dem/loading
 
 For each law in ``bridges.nc`` (spheres, cell, bonds, kn and ks), solves the relaxed
 stiffness with :func:`bindercontact.network.effective_stiffness` and compares its

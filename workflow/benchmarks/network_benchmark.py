@@ -2,7 +2,7 @@
 
 Usage (run with OPENBLAS_NUM_THREADS=1 OMP_NUM_THREADS=1 for one core):
 
-    python workflow/scripts/network_benchmark.py [--bridges results/dem/bridges.nc] [--sizes 10 20 27]
+    python workflow/benchmarks/network_benchmark.py [--bridges results/dem/bridges.nc] [--sizes 10 20 27]
         [--repeats 3]
 
 Times ``effective_stiffness`` (six unit strains, block-Jacobi CG to rtol 1e-10) on the
