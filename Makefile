@@ -27,7 +27,7 @@ test-slurm: $(STAMP)
 
 lint: $(STAMP)
 	$(BIN)/snakemake --lint
-	$(BIN)/ruff check src workflow tests
+	$(BIN)/ruff check src workflow tests examples
 
 env: $(STAMP)
 
