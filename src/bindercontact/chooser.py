@@ -246,7 +246,7 @@ def _fem_required(problem, mask, rtol, h0_over_a, nu2, ratio, d, nu1) -> FEMRequ
     box = ", ".join(f"{names[k]} in [{lo:g}, {hi:g}]" for k, (lo, hi) in envelope.BOX.items())
     return FEMRequired(
         f"{n} {problem} contact(s) need FEM to meet rtol={rtol:g}{first}; outside the "
-        f"validated box ({box}) only FEM has a known error: {'; '.join(where)}. FEM costs about "
+        f"validated box (allowed without FEM: {box}) only FEM has a known error: {'; '.join(where)}. FEM costs about "
         f"{FEM_SECONDS[problem]:g} s a contact, {seconds:.3g} s for these on one thread: pass allow_fem=True to "
         "run it, or rtol=None for the table-cost model with its bound (NaN outside the box)",
         n, seconds, outside)
