@@ -71,8 +71,12 @@ def bridge_volume(R1, R2, gap, a) -> np.ndarray:
     """V of (G3): the binder filling the gap of spheres R1, R2 at surface ``gap`` out to radius ``a``."""
     R1, R2, gap, a = broadcast(R1=positive("R1", R1), R2=positive("R2", R2), gap=nonnegative("gap", gap),
                                a=positive("a", a))
-    R_star = R1 * R2 / (R1 + R2)
-    return 2.0 * np.pi * (gap / 2.0) * a**2 + np.pi * a**4 / (4.0 * R_star)
+    return _volume(R1 * R2 / (R1 + R2), gap / 2.0, a**2)
+
+
+def _volume(R_star, h0, a2):
+    """V of (G3) from R*, the half-gap h0 and a^2."""
+    return 2.0 * np.pi * h0 * a2 + np.pi * a2**2 / (4.0 * R_star)
 
 
 def _radius_from_volume(R_star, h0, volume):
@@ -114,5 +118,4 @@ def bridge(R1, R2, gap, *, volume=None, a=None, d_max=None) -> Bridge:
                          f"2 R1 R2/(R1 + R2) = {float(R_eq.flat[i])!r}); the binder would wet past the sphere")
     with np.errstate(divide="ignore", over="ignore"):  # d beyond float64 at a subnormal gap: the touching limit
         d = np.where(h0 > 0.0, a2 / (4.0 * R_star * np.where(h0 > 0.0, h0, 1.0)), np.inf)
-    V = 2.0 * np.pi * h0 * a2 + np.pi * a2**2 / (4.0 * R_star)
-    return Bridge(h0=h0, a=a_out, d=d, R=R_eq, volume=V, capped=capped)
+    return Bridge(h0=h0, a=a_out, d=d, R=R_eq, volume=_volume(R_star, h0, a2), capped=capped)
