@@ -120,7 +120,7 @@ envelope:
   n_points: 150
   seed: 2026
 layer_table:
-  # The layer model at closed-form cost (bindercontact.layer_interpolated): Chebyshev
+  # The layer model at closed-form cost (bindercontact.fastlaw.layer_interpolated): Chebyshev
   # nodes per axis (h0/a, nu2 axis, log10 ratio, d, nu1) per problem, node solves split
   # into n_chunks jobs, the table's bound = factor x the largest error on the
   # calibration points (rounded up), the relative margin on the tabulated layer bound,
@@ -244,7 +244,7 @@ adequacy_map:
   grading: 0.35
   L: 1000.0
 fastlaw:
-  # The fast laws (bindercontact.interpolated, bindercontact.corrected). `tables` and
+  # The fast laws (bindercontact.fastlaw.interpolated, bindercontact.fastlaw.corrected). `tables` and
   # `corrected` are the settings the package data were built with and record (target
   # fastlaw_tables rebuilds them; `make tables` installs the result): layout of each
   # table (pieces in s = log10 eps, Chebyshev nodes per axis), solver resolution,

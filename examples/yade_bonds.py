@@ -6,7 +6,7 @@ Three pairs of spheres (radii 2 mm with 2, 4 and 8 mm), each at a surface gap of
 bridged by 6e-12 m^3 of asphalt mastic (G2 = 0.5 GPa, nu2 = 0.4) on aggregate (E1 =
 60 GPa, nu1 = 0.2). The bridges' geometry is bindercontact.bridge, the springs
 bindercontact.bond_springs (rtol = 1 %, the tabulated edge-aware law), set on the
-interactions YADE detects by bindercontact.yade.bond_interactions. The second sphere of
+interactions YADE detects by bindercontact.dem.yade.bond_interactions. The second sphere of
 each pair is moved by U from rest, along the line of centres (tension) and across it
 (shear); the bond's force over the displacement must equal kn and ks (relative 1e-6:
 the shear adds the bond's second-order stretch kn (sqrt(L^2 + U^2) - L), 1e-8 of the
@@ -35,7 +35,7 @@ from yade.wrapper import (  # noqa: E402
 )
 
 from bindercontact import bond_springs, bridge  # noqa: E402
-from bindercontact import yade as bc_yade  # noqa: E402
+from bindercontact.dem import yade as bc_yade  # noqa: E402
 
 R1, R2 = np.full(3, 2e-3), np.array([2e-3, 4e-3, 8e-3])  # m
 GAP, VOLUME = 4e-5, 6e-12  # m, m^3
@@ -47,7 +47,7 @@ SPACING = 0.05  # m between the pairs, so that only the bonded spheres interact
 
 def bonded_scene(kn, ks):
     """The three pairs, their bonds set on the interactions detected on a first step; returns the pairs' ids.
-    The time step is half the critical one of the free spheres (bindercontact.yade.critical_time_step)."""
+    The time step is half the critical one of the free spheres (bindercontact.dem.yade.critical_time_step)."""
     O.reset()
     # cohesion so large that the law keeps the new contacts across their gap until bond_interactions sets them
     O.materials.append(CohFrictMat(young=1.0, poisson=0.3, frictionAngle=0.0, density=DENSITY, isCohesive=True,

@@ -10,8 +10,10 @@ an unexpected pass.
 import numpy as np
 import pytest
 
-from bindercontact import bond_springs, bridge, fem, kernels, normal, tangential
+from bindercontact import bond_springs, bridge, kernels
 from bindercontact import closed_form as cf
+from bindercontact.fem import normal as fem
+from bindercontact.reduced import normal, tangential
 
 NORMAL = dict(E1=70.0, nu1=0.2, E2=2.0, h0=0.25, d=0.25, a=1.0)
 TANGENTIAL = dict(G1=30.0, nu1=0.2, G2=1.0, h0=0.25, d=0.25, a=1.0)

@@ -3,12 +3,15 @@
 import numpy as np
 import pytest
 
-from bindercontact import _checks, normal, tangential
+import bindercontact
+from bindercontact import _checks, errors
+from bindercontact.reduced import normal, tangential
 
 
 def test_one_tolerance_warning_for_every_solver():
-    assert normal.ToleranceWarning is tangential.ToleranceWarning is _checks.ToleranceWarning
-    assert issubclass(_checks.ToleranceWarning, UserWarning)
+    assert normal.ToleranceWarning is tangential.ToleranceWarning is errors.ToleranceWarning
+    assert bindercontact.ToleranceWarning is errors.ToleranceWarning
+    assert issubclass(errors.ToleranceWarning, UserWarning)
 
 
 @pytest.mark.parametrize("value", [4, np.int64(4), 4.0, np.float64(4.0)])

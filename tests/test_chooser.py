@@ -4,8 +4,8 @@ import numpy as np
 import pytest
 
 from bindercontact import contact_law as cl
-from bindercontact import envelope as ev
 from bindercontact import moduli
+from bindercontact.fastlaw import envelope as ev
 from bindercontact.replication import reproducibility
 
 # A glass-bead joint: E1 = 70 GPa, binder G2 = 0.7 GPa, nu2 = 0.3 (E2 its constrained modulus), a = 1 mm.
@@ -60,7 +60,7 @@ def test_tabulated_layer_model_sits_between_the_reduced_and_the_layer_model():
 def test_at_one_percent_the_tabulated_layer_model_serves_inside_the_box(law, modulus):
     """The glass-bead joints (h0/a 0.01-0.25, inside the box) at rtol = 0.01: the tabulated layer
     model's bound meets it, so no ~20-40 ms layer solve is made."""
-    from bindercontact import layer_interpolated as li
+    from bindercontact.fastlaw import layer_interpolated as li
     second = E2 if law is cl.normal else G2
     r = law(modulus, 0.2, second, h0=H0, d=0.25, a=A, nu2=NU2, rtol=0.01)
     assert np.all(r.model == "layer_interpolated") and np.all(np.isnan(r.bounds["layer"]))
@@ -119,7 +119,7 @@ def test_envelope_covers_random_layer_points():
 
 @pytest.mark.slow
 def test_rtol_one_percent_is_within_one_percent_of_fem():
-    from bindercontact import fem
+    from bindercontact.fem import normal as fem
     h0, nu2, ratio, d, nu1 = 0.2, 0.4, 0.5, 0.6, 0.3
     M2 = float(moduli.constrained_modulus(1.0, nu2))
     r = cl.normal(ratio * M2, nu1, M2, h0=h0, d=d, a=1.0, nu2=nu2, rtol=0.01, allow_fem=True)
@@ -128,7 +128,7 @@ def test_rtol_one_percent_is_within_one_percent_of_fem():
 
 
 def test_cli_rtol_prints_the_model_and_why(capsys):
-    from bindercontact import cli
+    from bindercontact.cli import parser as cli
     assert cli.main(["normal", "--E1", "70e9", "--nu1", "0.2", "--E2", "2e9", "--a", "1e-3", "--h0", "2.5e-4",
                      "--d", "0.25", "--nu2", "0.3", "--rtol", "0.01"]) == 0
     out = capsys.readouterr().out
@@ -139,7 +139,7 @@ def test_cli_rtol_prints_the_model_and_why(capsys):
 @pytest.mark.parametrize("command, moduli_args", [("normal", ["--E1", "1", "--E2", "1"]),
                                                    ("tangential", ["--G1", "1", "--G2", "1"])])
 def test_cli_rtol_without_nu2_is_refused(command, moduli_args, capsys):
-    from bindercontact import cli
+    from bindercontact.cli import parser as cli
     with pytest.raises(SystemExit) as exc:
         cli.main([command, *moduli_args, "--nu1", "0.2", "--a", "1", "--h0", "0.1", "--d", "0.2", "--rtol", "0.01"])
     assert exc.value.code == 2 and "--nu2" in capsys.readouterr().err
@@ -150,7 +150,7 @@ JOINT_OUTSIDE = ["--E1", "70e9", "--nu1", "0.2", "--E2", "2e9", "--a", "1e-3", "
 
 
 def test_cli_outside_the_box_refuses_fem_without_allow_fem(capsys):
-    from bindercontact import cli
+    from bindercontact.cli import parser as cli
     with pytest.raises(SystemExit) as exc:
         cli.main(["normal", *JOINT_OUTSIDE])
     err = capsys.readouterr().err
@@ -159,7 +159,7 @@ def test_cli_outside_the_box_refuses_fem_without_allow_fem(capsys):
 
 
 def test_cli_allow_fem_runs_it_with_its_estimate_on_stderr(capsys):
-    from bindercontact import cli
+    from bindercontact.cli import parser as cli
     assert cli.main(["normal", *JOINT_OUTSIDE, "--allow-fem"]) == 0
     out, err = capsys.readouterr()
     assert "served by: fem" in out
@@ -167,7 +167,7 @@ def test_cli_allow_fem_runs_it_with_its_estimate_on_stderr(capsys):
 
 
 def test_allow_fem_without_rtol_is_refused(capsys):
-    from bindercontact import cli
+    from bindercontact.cli import parser as cli
     with pytest.raises(SystemExit) as exc:
         cli.main(["normal", *JOINT_OUTSIDE[:-2], "--allow-fem"])
     assert exc.value.code == 2 and "--allow-fem is used with --rtol only" in capsys.readouterr().err

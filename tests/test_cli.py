@@ -15,7 +15,7 @@ from pathlib import Path
 
 import pytest
 
-from bindercontact import cli
+from bindercontact.cli import parser as cli
 
 ROOT = Path(__file__).resolve().parents[1]
 README = ROOT / "README.md"
@@ -94,7 +94,7 @@ def test_normal_closed_forms_match_the_formulas(capsys):
 
 
 def test_normal_accurate_solution_and_spring(capsys):
-    from bindercontact import normal
+    from bindercontact.reduced import normal
 
     law = run_json(capsys, EXAMPLE_ARGS)
     acc, c, k = law["accurate"], law["closed_form"], law["spring_stiffness"]
@@ -129,7 +129,8 @@ def test_fast_laws_with_their_bounds(capsys, argv):
     """The interpolated and corrected values are the library's, with its stated bounds;
     the interpolated one equals the accurate solution (of the vector model) to its bound."""
     from bindercontact import closed_form as cf
-    from bindercontact import corrected, interpolated, tangential
+    from bindercontact.fastlaw import corrected, interpolated
+    from bindercontact.reduced import tangential
 
     law = run_json(capsys, argv)
     problem = argv[0]
@@ -180,7 +181,7 @@ def test_unconverged_solution_is_flagged(capsys):
 
 # ----------------------------------------------------- tangential numbers ----
 def test_tangential_closed_forms_and_spring(capsys):
-    from bindercontact import tangential
+    from bindercontact.reduced import tangential
 
     law = run_json(capsys, TANGENTIAL_ARGS)
     assert flat_keys(law) == set(cli.TANGENTIAL_KEYS)
@@ -215,7 +216,7 @@ GRAIN_ARGS = ["normal", "--E1", "96e9", "--nu1", "0.064", "--E2", "20e9", "--a",
 
 
 def test_grains_json_is_the_grain_law_with_documented_keys(capsys):
-    from bindercontact import grain_law
+    from bindercontact.grains import law as grain_law
 
     law = run_json(capsys, GRAIN_ARGS)
     expected = grain_law.normal_grain_law(96e9, 0.064, 20e9, 1e-4, 3e-5).as_dict()

@@ -5,7 +5,8 @@ import csv
 import numpy as np
 import pytest
 
-from bindercontact import bond_springs, cli
+from bindercontact import bond_springs
+from bindercontact.cli import parser as cli
 
 ROWS = [  # E1, G2, a, h0, d, id: asphalt-mastic bonds inside the validated box
     ("6e10", "3e8", "2e-3", "4e-5", "0.0", "b1"),

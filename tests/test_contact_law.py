@@ -8,7 +8,8 @@ import sys
 
 import pytest
 
-from bindercontact import cli, contact_law, moduli
+from bindercontact import contact_law, moduli
+from bindercontact.cli import parser as cli
 
 EXAMPLE = dict(E1=70e9, nu1=0.2, E2=2e9, a=1e-3, h0=2.5e-4, d=0.25)
 TANGENTIAL = dict(G1=29e9, nu1=0.2, G2=6e8, a=1e-3, h0=2.5e-4, d=0.25)
@@ -50,7 +51,7 @@ def test_tangential_law_is_what_the_cli_prints(capsys):
 
 
 def test_fast_laws_are_the_libraries():
-    from bindercontact import corrected, interpolated
+    from bindercontact.fastlaw import corrected, interpolated
 
     law = contact_law.normal_law(**EXAMPLE)
     args = [EXAMPLE[k] for k in ("E1", "nu1", "E2", "h0", "d", "a")]
@@ -76,12 +77,16 @@ def test_fem_needs_nu2():
 
 
 def test_library_modules_import_no_pipeline_packages():
-    """A DEM code imports the contact law without xarray, netCDF4, matplotlib, yaml or snakemake."""
+    """A DEM code imports every library module (all but the replication package) without
+    xarray, netCDF4, matplotlib, yaml or snakemake."""
     code = (
         "import sys\n"
-        "from bindercontact import (_checks, _files, _linalg, cerruti, cli, closed_form, contact_law,\n"
-        "                           conventions, fem, fem_mesh, kernels, moduli, normal, normal_operators,\n"
-        "                           quadrature, tangential)\n"
+        "import importlib, pathlib, bindercontact\nfrom bindercontact import contact_law\n"
+        "root = pathlib.Path(bindercontact.__file__).parent\n"
+        "for path in sorted(root.rglob('*.py')):\n"
+        "    parts = path.relative_to(root.parent).with_suffix('').parts\n"
+        "    if 'replication' not in parts and parts[-1] != '__main__':\n"
+        "        importlib.import_module('.'.join(p for p in parts if p != '__init__'))\n"
         "contact_law.normal_law(70e9, 0.2, 2e9, a=1e-3, h0=2.5e-4, d=0.25, nu2=0.3)\n"
         "contact_law.tangential_law(29e9, 0.2, 6e8, a=1e-3, h0=2.5e-4, d=0.25)\n"
         "heavy = {'xarray', 'netCDF4', 'matplotlib', 'yaml', 'snakemake'} & {m.split('.')[0] for m in sys.modules}\n"

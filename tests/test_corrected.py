@@ -10,11 +10,11 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from bindercontact import closed_form as cf
-from bindercontact import corrected as co
-from bindercontact import interpolated as ip
-from bindercontact import limits
-from bindercontact import table_build as tb
-from bindercontact import table_validation as tv
+from bindercontact.fastlaw import corrected as co
+from bindercontact.fastlaw import interpolated as ip
+from bindercontact.fastlaw import limits
+from bindercontact.replication import table_build as tb
+from bindercontact.replication import table_validation as tv
 
 BOX = {"log10_modulus_ratio": (-6, 6), "log10_h0_over_a": (-3, 1), "d": (0, 0.999), "nu1": (0, 0.499),
        "face_fraction": 0.25}

@@ -9,8 +9,8 @@ from open_petro_elastic.material.sandstone import contact_cement, hertz_mindlin
 from rockphypy import GM
 
 from bindercontact import closed_form as cf
-from bindercontact import dvorkin as D
-from bindercontact import spheres
+from bindercontact.grains import dvorkin as D
+from bindercontact.reduced import spheres
 
 FIT = importlib.import_module("open_petro_elastic.material.sandstone.contact_cement")
 K0, G0 = 36.6, 45.0  # quartz, GPa

@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 from scipy.integrate import quad
 
-from bindercontact import fem
+from bindercontact.fem import normal as fem
 
 
 # ------------------------------------------------------------ far field -------

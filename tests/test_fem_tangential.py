@@ -4,10 +4,11 @@ the bonded disc, the binder alone, the stiff-binder limit, and convergence."""
 import numpy as np
 import pytest
 
-from bindercontact import cerruti, fem
+from bindercontact import cerruti
 from bindercontact import closed_form as cf
-from bindercontact import fem_tangential as ft
-from bindercontact.fem_mesh import resolution_from
+from bindercontact.fem import normal as fem
+from bindercontact.fem import tangential as ft
+from bindercontact.fem.mesh import resolution_from
 
 COARSE = 0.35  # mesh grading of the fast tests (error ~3e-4); the default is 0.18
 

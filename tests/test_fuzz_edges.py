@@ -28,22 +28,16 @@ import warnings
 import numpy as np
 import pytest
 
-from bindercontact import (
-    cli,
-    contact_law,
-    corrected,
-    fem,
-    grain_law,
-    interpolated,
-    layer,
-    layer_interpolated,
-    layer_tangential,
-    normal,
-    spheres,
-    tangential,
-)
 from bindercontact import closed_form as cf
-from bindercontact._checks import ToleranceWarning
+from bindercontact import contact_law
+from bindercontact.cli import parser as cli
+from bindercontact.errors import ToleranceWarning
+from bindercontact.fastlaw import corrected, interpolated, layer_interpolated
+from bindercontact.fem import normal as fem
+from bindercontact.grains import law as grain_law
+from bindercontact.layer import normal as layer
+from bindercontact.layer import tangential as layer_tangential
+from bindercontact.reduced import normal, spheres, tangential
 
 # ------------------------------------------------------------ the entry points ---
 N_BASE = dict(E1=70e9, nu1=0.2, E2=2e9, h0=1e-4, d=0.25, a=1e-3)
@@ -397,7 +391,7 @@ def test_a_point_alone_and_inside_an_array_agree_to_rounding(law):
 def test_thin_binders_are_served_by_the_cheap_models_without_fem(h):
     """Below the box (h0/a < 0.01) the envelope is held at the box's thin face down to
     h0/a = 1e-3: the reduced model serves with a finite bound, in closed-form time."""
-    from bindercontact import envelope
+    from bindercontact.fastlaw import envelope
     law = contact_law.normal(70e9, 0.2, 2e9, h0=h * 1e-3, d=0.25, a=1e-3, nu2=0.3, rtol=0.06)
     assert law.model in ("closed_form", "corrected", "interpolated")
     assert np.isfinite(law.error) and law.error <= 0.06
@@ -416,7 +410,8 @@ def test_thin_normal_envelope_covers_fem(nu2, ratio, d, nu1):
     """The reduced model (7) against FEM at h0/a = 5e-3 and 1e-3 (the thin extension's
     worst cases measured: soft particles, where the error falls slowest, and the
     near-incompressible stiff corner): its error plus FEM's estimate stays below the bound."""
-    from bindercontact import envelope, moduli
+    from bindercontact import moduli
+    from bindercontact.fastlaw import envelope
     M2 = float(moduli.constrained_modulus(1.0, nu2))
     for h in (5e-3, 1e-3):
         C_red = float(interpolated.normal_compliance(ratio * M2, nu1, M2, h, d, 1.0))
@@ -430,7 +425,7 @@ def test_thin_normal_envelope_covers_fem(nu2, ratio, d, nu1):
 @pytest.mark.parametrize("nu2, ratio, d, nu1", [(0.0, 100.0, 0.9, 0.2), (0.3, 0.01, 0.5, 0.0)])
 def test_thin_tangential_envelope_covers_fem(nu2, ratio, d, nu1):
     """The vector model against mode-1 FEM at h0/a = 5e-3 and 1e-3 (the worst measured)."""
-    from bindercontact import envelope
+    from bindercontact.fastlaw import envelope
     for h in (5e-3, 1e-3):
         C_red = float(interpolated.tangential_compliance(ratio, nu1, 1.0, h, d, 1.0))
         C_fem, est = fem.tangential_compliance_with_error(ratio, nu1, 1.0, nu2, h, d, 1.0)

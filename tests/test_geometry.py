@@ -6,8 +6,8 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 from scipy.integrate import quad
 
-from bindercontact import spheres
 from bindercontact.geometry import bridge, bridge_volume, equivalent_radius
+from bindercontact.reduced import spheres
 
 
 def _volume_by_quadrature(R1, R2, gap, a):

@@ -1,4 +1,4 @@
-"""The law of two bonded grains (``bindercontact.grain_law``) against independent routes.
+"""The law of two bonded grains (``bindercontact.grains.law``) against independent routes.
 
 With a parabolic gap and a film (h0 > 0, d = a^2/(2 R h0) < 1) the grain law is the
 paper's joint: its accurate value must equal the eq. (7) / eqs. (10)-(14) solvers and its
@@ -13,7 +13,9 @@ import numpy as np
 import pytest
 
 from bindercontact import closed_form as cf
-from bindercontact import dvorkin, grain_law, normal, tangential
+from bindercontact.grains import dvorkin
+from bindercontact.grains import law as grain_law
+from bindercontact.reduced import normal, tangential
 
 FIT = importlib.import_module("open_petro_elastic.material.sandstone.contact_cement")
 E1, NU1, E2, G1, G2 = 96.0, 0.064, 20.0, 45.0, 8.0   # quartz grain, a calcite-like cement (GPa)

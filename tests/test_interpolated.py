@@ -7,12 +7,14 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from bindercontact import chebyshev, limits, normal, tangential
+from bindercontact import chebyshev
 from bindercontact import closed_form as cf
-from bindercontact import interpolated as ip
-from bindercontact import table_build as tb
-from bindercontact import table_validation as tv
+from bindercontact.fastlaw import interpolated as ip
+from bindercontact.fastlaw import limits
+from bindercontact.reduced import normal, tangential
 from bindercontact.replication import reproducibility
+from bindercontact.replication import table_build as tb
+from bindercontact.replication import table_validation as tv
 
 BOX = {"log10_modulus_ratio": (-6, 6), "log10_h0_over_a": (-3, 1), "d": (0, 0.999), "nu1": (0, 0.499),
        "face_fraction": 0.25}

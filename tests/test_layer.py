@@ -5,8 +5,12 @@ import pytest
 from scipy.integrate import quad
 
 from bindercontact import closed_form as cf
-from bindercontact import fem, layer, layer_tangential, moduli, normal
-from bindercontact.layer_halfspace import compliance_matrix, halfspace_parts, radial_kernel
+from bindercontact import moduli
+from bindercontact.fem import normal as fem
+from bindercontact.layer import normal as layer
+from bindercontact.layer import tangential as layer_tangential
+from bindercontact.layer.halfspace import compliance_matrix, halfspace_parts, radial_kernel
+from bindercontact.reduced import normal
 
 
 # ------------------------------------------------------------ half-space ------

@@ -1,10 +1,11 @@
-"""The layer model at closed-form cost (bindercontact.layer_interpolated) against the layer model."""
+"""The layer model at closed-form cost (bindercontact.fastlaw.layer_interpolated) against the layer model."""
 
 import numpy as np
 import pytest
 
-from bindercontact import envelope, interpolated, moduli
-from bindercontact import layer_interpolated as li
+from bindercontact import moduli
+from bindercontact.fastlaw import envelope, interpolated
+from bindercontact.fastlaw import layer_interpolated as li
 from bindercontact.replication import reproducibility
 from bindercontact.replication.stages.adequacy import layer_table as lt
 

@@ -3,11 +3,13 @@
 import numpy as np
 import pytest
 
-from bindercontact import fem, layer, layer_tangential
-from bindercontact import fem_tangential as ft
-from bindercontact.layer_energy import banded_to_dense
-from bindercontact.layer_tangential_energy import rotation_mode, tangential_layer_parts
-from bindercontact.layer_tangential_halfspace import (
+from bindercontact.fem import normal as fem
+from bindercontact.fem import tangential as ft
+from bindercontact.layer import normal as layer
+from bindercontact.layer import tangential as layer_tangential
+from bindercontact.layer.energy import banded_to_dense
+from bindercontact.layer.tangential_energy import rotation_mode, tangential_layer_parts
+from bindercontact.layer.tangential_halfspace import (
     disc_compliance,
     pairing,
     tangential_compliance_matrix,

@@ -3,7 +3,8 @@
 import numpy as np
 import pytest
 
-from bindercontact import fem, moduli
+from bindercontact import moduli
+from bindercontact.fem import normal as fem
 
 NU = np.array([-0.9, -0.3, 0.0, 0.2, 0.3, 0.45, 0.499])
 

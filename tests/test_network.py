@@ -1,4 +1,4 @@
-r"""The relaxed stiffness of a bonded periodic packing (bindercontact.network).
+r"""The relaxed stiffness of a bonded periodic packing (bindercontact.dem.network).
 
 References, each independent of the solver:
 
@@ -26,7 +26,7 @@ import itertools
 import numpy as np
 import pytest
 
-from bindercontact.network import effective_stiffness
+from bindercontact.dem.network import effective_stiffness
 from bindercontact.replication.stages.dem import moduli, run_scene, yade_executable
 
 RTOL = 1e-12  # the solves' tolerance

@@ -10,8 +10,8 @@ from scipy.integrate import IntegrationWarning, quad
 from scipy.special import ellipe
 
 from bindercontact import closed_form as cf
-from bindercontact import normal as nm
 from bindercontact.kernels import ring_kernel
+from bindercontact.reduced import normal as nm
 
 # A reference resolution different from the default pair in every parameter
 # (more levels, higher order, a split interior panel): errors of the default are

@@ -7,7 +7,8 @@ import pytest
 from scipy.special import ellipe
 
 from bindercontact import closed_form as cf
-from bindercontact import normal, spheres, spheres_check, tangential
+from bindercontact.reduced import normal, spheres, tangential
+from bindercontact.replication import spheres_check
 
 NU = 0.2
 
@@ -179,9 +180,10 @@ def test_bad_resolution(options, fragments):
         assert frag in str(err.value), (frag, str(err.value))
 
 
-def test_public_names_in_normal_and_tangential_are_the_sphere_solvers():
-    from bindercontact import normal, tangential
+def test_the_reduced_face_serves_the_sphere_solvers():
+    from bindercontact import reduced
 
-    assert normal.compliance_spheres(70.0, 0.2, 2.0, 1.0, 0.3) == spheres.normal_compliance(70.0, 0.2, 2.0, 1.0, 0.3)
-    assert tangential.compliance_spheres(29.0, 0.2, 0.8, 1.0, 0.3, h0=0.01, gap="parabolic") == \
+    assert reduced.sphere_normal_compliance(70.0, 0.2, 2.0, 1.0, 0.3) == \
+        spheres.normal_compliance(70.0, 0.2, 2.0, 1.0, 0.3)
+    assert reduced.sphere_tangential_compliance(29.0, 0.2, 0.8, 1.0, 0.3, h0=0.01, gap="parabolic") == \
         spheres.tangential_compliance(29.0, 0.2, 0.8, 1.0, 0.3, h0=0.01, gap="parabolic")

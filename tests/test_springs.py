@@ -6,7 +6,9 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 import bindercontact
-from bindercontact import chooser, envelope, moduli, spheres
+from bindercontact import chooser, moduli
+from bindercontact.fastlaw import envelope
+from bindercontact.reduced import spheres
 from bindercontact.springs import bond_springs
 
 # Asphalt-mastic bonds inside the validated box: aggregate E1 = 60 GPa, nu1 = 0.2; mastic G2 = 0.3-1 GPa.
@@ -43,7 +45,7 @@ def test_springs_are_the_choosers_at_the_derived_moduli():
 
 def test_inside_the_box_one_percent_is_served_at_table_cost():
     """The tabulated edge-aware law serves every one of these contacts: its values and bounds."""
-    from bindercontact import layer_interpolated as li
+    from bindercontact.fastlaw import layer_interpolated as li
 
     s = bond_springs(E1, NU1, G2=G2, nu2=NU2, a=A, h0=H0, d=D)
     M2 = moduli.constrained_modulus(G2, NU2)
@@ -128,7 +130,7 @@ def test_sphere_gap_agrees_with_the_profile_where_both_apply():
     d = a * a / (2 * R * h0)
     M2 = float(moduli.constrained_modulus(5e8, 0.3))
     C = spheres.solve_normal(E1, NU1, M2, R, a, h0, gap="parabolic").compliance
-    from bindercontact import interpolated
+    from bindercontact.fastlaw import interpolated
 
     assert C == pytest.approx(float(interpolated.normal_compliance(E1, NU1, M2, h0, d, a)), rel=1e-7)
 
@@ -141,8 +143,8 @@ def test_rtol_with_the_sphere_gap_is_refused():
 def test_layer_model_is_continuous_at_d_zero():
     """At the box's corner the property test above found (h0/a = 0.25, nu2 = 0.4375), where the
     tabulated bound sends the contact to the layer model: C(d) tends to C(0) as d -> 0 (the lens
-    is written in its jump, :mod:`bindercontact.layer_energy`)."""
-    from bindercontact import layer
+    is written in its jump, :mod:`bindercontact.layer.energy`)."""
+    from bindercontact.layer import normal as layer
 
     args = (60e9, 0.0, 1e9, 0.4375, 0.25e-3)
     C0 = layer.normal_compliance(*args, 0.0, 1e-3)

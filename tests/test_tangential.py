@@ -8,8 +8,8 @@ import pytest
 
 from bindercontact import cerruti, kernels
 from bindercontact import closed_form as cf
-from bindercontact import tangential as T
 from bindercontact.quadrature import gauss_legendre, graded_rule
+from bindercontact.reduced import tangential as T
 
 MODELS = ("vector", "scalar")
 KEY = T.make_resolution().mesh_key

@@ -1,11 +1,11 @@
-"""bindercontact.yade without YADE: the critical time step against the exact eigenvalues, the bonding loop."""
+"""bindercontact.dem.yade without YADE: the critical time step against the exact eigenvalues, the bonding loop."""
 
 import numpy as np
 import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from bindercontact import yade as bc_yade
+from bindercontact.dem import yade as bc_yade
 
 
 def _stiffness_and_mass(mass, radius, pos, id1, id2, kn, ks):
@@ -106,6 +106,6 @@ def test_importing_the_module_imports_no_yade():
     import subprocess
     import sys
 
-    code = "import sys, bindercontact.yade; print(any(m.split('.')[0] == 'yade' for m in sys.modules))"
+    code = "import sys, bindercontact.dem.yade; print(any(m.split('.')[0] == 'yade' for m in sys.modules))"
     assert subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout.strip() \
         == "False"

@@ -15,10 +15,6 @@ import numbers
 import numpy as np
 
 
-class ToleranceWarning(UserWarning):
-    """A solver's error estimate exceeds its tolerance; the result is returned and flagged."""
-
-
 def frozen(*arrays: np.ndarray) -> tuple[np.ndarray, ...]:
     """Make ``arrays`` read-only in place (they are cached and shared) and return them."""
     for a in arrays:

@@ -59,9 +59,9 @@ from __future__ import annotations
 import numpy as np
 from scipy.special import digamma, ellipe, ellipkm1, gamma
 
-from ._checks import as_float_array, integer, poisson_ratio, positive
-from .moduli import lame_lambda
-from .quadrature import tanh_sinh
+from bindercontact._checks import as_float_array, integer, poisson_ratio, positive
+from bindercontact.moduli import lame_lambda
+from bindercontact.quadrature import tanh_sinh
 
 #: Relative size below which a series term ends the summation.
 _SERIES_EPS = 1e-17

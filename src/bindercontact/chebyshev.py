@@ -1,4 +1,4 @@
-r"""Chebyshev interpolation on tensor grids (the tables of :mod:`bindercontact.interpolated`).
+r"""Chebyshev interpolation on tensor grids (the tables of :mod:`bindercontact.fastlaw.interpolated`).
 
 On ``[-1, 1]`` the ``n`` Chebyshev points of the first kind are
 ``x_k = cos(pi (k + 1/2)/n)``, ``k = 0..n-1`` (descending, interior: the ends of a

@@ -7,29 +7,29 @@ centres k = 1/(2 C), a relative error bound against full elasticity and the mode
 that served each element. Models, cheapest first (:data:`MODELS`):
 
 * ``closed_form``: the paper's best estimate C1 + C2, eqs. (42)/(43);
-* ``corrected``: the 5-coefficient corrected closed form (:mod:`bindercontact.corrected`);
+* ``corrected``: the 5-coefficient corrected closed form (:mod:`bindercontact.fastlaw.corrected`);
 * ``interpolated``: the reduced model (eq. (7) / the vector model) at closed-form cost
-  (:mod:`bindercontact.interpolated`);
+  (:mod:`bindercontact.fastlaw.interpolated`);
 * ``layer_interpolated``: the edge-aware binder model at closed-form cost, the reduced
-  model times a tabulated correction (:mod:`bindercontact.layer_interpolated`);
-* ``layer``: the edge-aware binder model (:mod:`bindercontact.layer`,
-  :mod:`bindercontact.layer_tangential`), about 20 ms a contact;
-* ``fem``: full elasticity (:mod:`bindercontact.fem`), seconds a contact
+  model times a tabulated correction (:mod:`bindercontact.fastlaw.layer_interpolated`);
+* ``layer``: the edge-aware binder model (:mod:`bindercontact.layer.normal`,
+  :mod:`bindercontact.layer.tangential`), about 20 ms a contact;
+* ``fem``: full elasticity (:mod:`bindercontact.fem.normal`), seconds a contact
   (:data:`FEM_SECONDS`); run only with ``allow_fem=True``, and offered only in its
   supported range (h0/a in [1e-3, 5], G1/G2 in [1e-9, 1e6],
-  :func:`bindercontact.fem_mesh.supported`), where its error estimate was verified.
+  :func:`bindercontact.fem.mesh.supported`), where its error estimate was verified.
 
 Bounds (relative, dimensionless). The first three differ from the reduced model by a
 numerical error ``e_n`` known exactly per contact (``|C/C_interpolated - 1|`` plus the
 table's bound); the reduced model differs from elasticity by at most the envelope
-``e_m`` (:func:`bindercontact.envelope.modelling_bound`); their bound is
+``e_m`` (:func:`bindercontact.fastlaw.envelope.modelling_bound`); their bound is
 ``e_n + e_m + e_n e_m``. ``layer_interpolated`` carries its own bound against full
 elasticity (its table's bound against the layer model combined with the tabulated layer
-bound, :func:`bindercontact.layer_interpolated.normal_compliance_with_bound`). The layer model's bound is
-:func:`bindercontact.envelope.layer_bound` of its mode estimate; FEM's its two-mesh
+bound, :func:`bindercontact.fastlaw.layer_interpolated.normal_compliance_with_bound`). The layer model's bound is
+:func:`bindercontact.fastlaw.envelope.layer_bound` of its mode estimate; FEM's its two-mesh
 error estimate. The envelope and the layer bound are validated only in the layer
-model's box (:data:`bindercontact.envelope.BOX`), the envelope also for thin binders down
-to h0/a = :data:`bindercontact.envelope.THIN_H0`; outside it the cheap models', the
+model's box (:data:`bindercontact.fastlaw.envelope.BOX`), the envelope also for thin binders down
+to h0/a = :data:`bindercontact.fastlaw.envelope.THIN_H0`; outside it the cheap models', the
 tabulated layer model's and the layer's bounds are NaN (unknown) and only FEM can serve a tolerance,
 inside its supported range; elsewhere :class:`ToleranceNotMet` names the element and the
 ranges. ``rtol`` is a real number in (0, 1).
@@ -61,10 +61,14 @@ from functools import partial
 
 import numpy as np
 
-from . import closed_form, corrected, envelope, interpolated, layer, layer_interpolated, layer_tangential, moduli
-from ._checks import broadcast, flag, poisson_ratio, positive, shape_parameter, tolerance
-from .fem_mesh import range_text as fem_range_text
-from .fem_mesh import supported as fem_supported
+from bindercontact import closed_form, moduli
+from bindercontact._checks import broadcast, flag, poisson_ratio, positive, shape_parameter, tolerance
+from bindercontact.errors import FEMRequired, ToleranceNotMet
+from bindercontact.fastlaw import corrected, envelope, interpolated, layer_interpolated
+from bindercontact.fem.mesh import range_text as fem_range_text
+from bindercontact.fem.mesh import supported as fem_supported
+from bindercontact.layer import normal as layer
+from bindercontact.layer import tangential as layer_tangential
 
 #: The models, cheapest first.
 MODELS = ("closed_form", "corrected", "interpolated", "layer_interpolated", "layer", "fem")
@@ -77,23 +81,6 @@ TABLE_MODELS = ("closed_form", "corrected", "interpolated", "layer_interpolated"
 #: the largest of four asphalt-mastic geometries of ``workflow/benchmarks/fem_cost.py`` (median 0.95 s
 #: normal, 2.2 s tangential, on a 2-core machine shared with other work).
 FEM_SECONDS = {"normal": 1.4, "tangential": 2.8}
-
-
-class ToleranceNotMet(ValueError):
-    """No model, FEM included, meets the requested tolerance at some element."""
-
-
-class FEMRequired(ToleranceNotMet):
-    """Some contacts need FEM (seconds each) and ``allow_fem`` was not set.
-
-    ``count``: how many contacts; ``seconds``: the estimated FEM time for them
-    (:data:`FEM_SECONDS` each); ``outside``: how many of them lie beyond each bound of
-    the validated box, keyed by the bound (``"h0/a above 0.25"``, ``"G1/G2 above 100"``, ...).
-    """
-
-    def __init__(self, message: str, count: int, seconds: float, outside: dict):
-        super().__init__(message)
-        self.count, self.seconds, self.outside = count, seconds, outside
 
 
 @dataclass(frozen=True)
@@ -215,7 +202,8 @@ def _choose(problem, cheap, C_int, fast_layer, ratio, nu1, nu2, h0, d, a, G2, rt
 
 
 def box_names(problem: str) -> dict:
-    """The validated box's axes by name (keys of :data:`bindercontact.envelope.BOX`), the ratio E1/M2 or G1/G2."""
+    """The validated box's axes by name (keys of :data:`bindercontact.fastlaw.envelope.BOX`),
+    the ratio E1/M2 or G1/G2."""
     return {"h0": "h0/a", "nu2": "nu2", "ratio": "E1/M2" if problem == "normal" else "G1/G2", "d": "d", "nu1": "nu1"}
 
 
@@ -283,7 +271,7 @@ def _expensive(problem, name, ratio, nu1, nu2, h0, d, a, G2, mask):
              else layer_tangential.tangential_compliance_with_error)
         C, est = f(*args)
         return np.asarray(C), envelope.layer_bound(est)
-    from . import fem  # the FEM packages are imported only when FEM serves
+    from bindercontact.fem import normal as fem  # the FEM packages are imported only when FEM serves
 
     f = fem.normal_compliance_with_error if problem == "normal" else fem.tangential_compliance_with_error
     return _fem_one_by_one(f, args, problem)

@@ -16,10 +16,10 @@ from functools import lru_cache
 
 import numpy as np
 
-from . import corrected, interpolated
-from ._checks import broadcast, choice, poisson_ratio, positive, representable_result, shape_parameter
-from .kernels import ring_integral, ring_integral_approx
-from .quadrature import graded_rule
+from bindercontact._checks import broadcast, choice, poisson_ratio, positive, representable_result, shape_parameter
+from bindercontact.fastlaw import corrected, interpolated
+from bindercontact.kernels import ring_integral, ring_integral_approx
+from bindercontact.quadrature import graded_rule
 
 #: Coefficients of the paper's fit (30): c0..c4 of d^0..d^4 and c5 of d^5/(1+d).
 PAPER_H_COEFFICIENTS = (5.699, -2.404, 1.495, -1.079, 0.841, -0.689)
@@ -154,7 +154,7 @@ def f_profile(rho, d, levels: int = 24, n: int = 12) -> np.ndarray:
     integrand's near-singularity at phi = pi/2 when rho -> 1 is met by panels graded
     toward pi/2. ``rho`` in units of a, 0 <= rho <= 1.
     """
-    from ._checks import in_range
+    from bindercontact._checks import in_range
 
     rho = in_range("rho", rho, 0.0, 1.0, hi_open=False)
     d = shape_parameter(d)
@@ -241,8 +241,8 @@ def normal_compliance(E1, nu1, E2, h0, d, a, estimate: str = "best", H_source="i
     ``estimate``: ``"best"`` C1z + C2z (42); ``"upper"`` C1z + b1 C2z (31);
     ``"lower"`` b2 C1z + C2z (39); ``"binder"`` C1z (20, rigid particle);
     ``"particle"`` C2z (24, rigid binder); ``"interpolated"`` eq. (7) exactly, from
-    its table (:mod:`bindercontact.interpolated`); ``"corrected"`` C1z + C2z times a
-    fitted correction (:mod:`bindercontact.corrected`). ``H_source`` selects H in b1
+    its table (:mod:`bindercontact.fastlaw.interpolated`); ``"corrected"`` C1z + C2z times a
+    fitted correction (:mod:`bindercontact.fastlaw.corrected`). ``H_source`` selects H in b1
     (integral or the paper's fit). E1: particle Young's modulus; E2: binder
     constrained modulus.
     """
@@ -266,7 +266,7 @@ def tangential_compliance(G1, nu1, G2, h0, d, a, estimate: str = "best", H_sourc
     ``"best"`` C1x + C2x (43); ``"upper"`` C1x + 2 b1/(2 - nu1) C2x (35);
     ``"lower"`` b2 C1x + C2x (41); ``"binder"`` C1x (21); ``"particle"`` C2x (25);
     ``"interpolated"``, ``"corrected"``: the vector model of
-    :mod:`bindercontact.tangential`, interpolated or as a corrected closed form.
+    :mod:`bindercontact.reduced.tangential`, interpolated or as a corrected closed form.
     G1, G2: shear moduli.
     """
     choice("estimate", estimate, NORMAL_ESTIMATES)

@@ -39,8 +39,9 @@ from __future__ import annotations
 import warnings
 from dataclasses import asdict, dataclass, replace
 
-from ._checks import ToleranceWarning, flag, poisson_ratio, positive, representable_result, scalar
-from .chooser import MODELS, ChosenLaw, FEMRequired, ToleranceNotMet, normal, tangential
+from bindercontact._checks import flag, poisson_ratio, positive, representable_result, scalar
+from bindercontact.chooser import MODELS, ChosenLaw, normal, tangential
+from bindercontact.errors import FEMRequired, ToleranceNotMet, ToleranceWarning
 
 __all__ = ["MODELS", "ChosenLaw", "FEMRequired", "ToleranceNotMet", "normal", "tangential", "normal_law",
            "tangential_law"]
@@ -78,7 +79,7 @@ class Accurate:
 
 @dataclass(frozen=True)
 class FastLaw:
-    """A fast law's value (:mod:`bindercontact.interpolated`, :mod:`bindercontact.corrected`):
+    """A fast law's value (:mod:`bindercontact.fastlaw.interpolated`, :mod:`bindercontact.fastlaw.corrected`):
     ``compliance`` (length/force) and ``error_bound``, the law's validated relative
     error bound against the accurate solver at the tables' reference resolution
     (package data, dimensionless; against ``accurate``, at the solver's default
@@ -123,7 +124,7 @@ class BinderModuli:
 
 @dataclass(frozen=True)
 class FEMCheck:
-    """The joint as full axisymmetric elasticity (:mod:`bindercontact.fem`).
+    """The joint as full axisymmetric elasticity (:mod:`bindercontact.fem.normal`).
 
     ``compliance`` C_FEM (length/force) with its relative ``error_estimate``;
     ``error_of_accurate`` and ``error_of_best``: C/C_FEM - 1 with C of eq. (7) and of
@@ -212,7 +213,7 @@ def _closed_forms(law, *args) -> ClosedForms:
 
 def _fast_laws(problem: str, *args) -> dict[str, FastLaw]:
     """The interpolated and corrected laws of ``problem`` at ``args`` (as the closed forms')."""
-    from . import corrected, interpolated
+    from bindercontact.fastlaw import corrected, interpolated
 
     out = {}
     for name, module in (("interpolated", interpolated), ("corrected", corrected)):
@@ -241,7 +242,7 @@ def _springs(C: float, best: float, names, values) -> SpringStiffness:
 def interface_shear_indication(nu1, C1z, C2z) -> InterfaceShear:
     """The interface shear indication (:class:`InterfaceShear`) for the particle's
     Poisson ratio nu1 and the closed-form parts C1z (20), C2z (24) (length/force)."""
-    from . import fem
+    from bindercontact.fem import normal as fem
 
     ratio = float(fem.frictionless_punch_compliance(1.0, nu1) / fem.bonded_punch_compliance(1.0, nu1))
     return InterfaceShear(bonded_over_frictionless=ratio, particle_part_change=-(1.0 - 1.0 / ratio) * C2z / (C1z + C2z))
@@ -254,7 +255,7 @@ def binder_moduli_from_constrained(E2, nu2) -> BinderModuli:
     eq. (3) (:func:`bindercontact.moduli.shear_from_constrained`); Young's modulus is
     2 G2 (1 + nu2). Units of E2; raises ValueError on bad input.
     """
-    from . import moduli
+    from bindercontact import moduli
 
     E2, nu2 = positive("E2", E2), poisson_ratio("nu2", nu2)
     G2 = float(moduli.shear_from_constrained(E2, nu2))
@@ -268,16 +269,16 @@ def normal_law(E1, nu1, E2, *, a, h0, d, nu2=None, with_fem=False) -> NormalLaw:
     keyword-only, no default: a bond radius, h0 binder thickness on the axis, d shape
     parameter of eq. (1); ``nu2`` the binder's Poisson ratio (optional: gives :class:`BinderModuli`);
     ``with_fem`` (needs nu2) also solves the joint by
-    :func:`bindercontact.fem.normal_compliance_with_error` at its default resolution
+    :func:`bindercontact.fem.normal.normal_compliance_with_error` at its default resolution
     (a second or two). The accurate solution is that of
-    :func:`bindercontact.normal.compliance_with_error` at its defaults; a missed
+    :func:`bindercontact.reduced.normal.compliance_with_error` at its defaults; a missed
     tolerance is reported in ``accurate.converged``, not warned. ``interpolated`` and
-    ``corrected``: :func:`bindercontact.interpolated.normal_compliance_with_bound` and
-    :func:`bindercontact.corrected.normal_compliance_with_bound`. Scalars in any
+    ``corrected``: :func:`bindercontact.fastlaw.interpolated.normal_compliance_with_bound` and
+    :func:`bindercontact.fastlaw.corrected.normal_compliance_with_bound`. Scalars in any
     consistent units; raises ValueError on bad input.
     """
-    from . import closed_form as cf
-    from . import normal
+    from bindercontact import closed_form as cf
+    from bindercontact.reduced import normal
 
     E1, nu1, E2, a, h0, d = _scalars("normal", E1=E1, nu1=nu1, E2=E2, a=a, h0=h0, d=d)
     nu2 = None if nu2 is None else _scalars("normal", nu2=nu2)[0]
@@ -305,7 +306,7 @@ def normal_law(E1, nu1, E2, *, a, h0, d, nu2=None, with_fem=False) -> NormalLaw:
         return law
     if binder is None:
         raise ValueError("fem needs nu2, the binder's Poisson ratio (allowed: -1 < nu2 < 0.5)")
-    from . import fem
+    from bindercontact.fem import normal as fem
 
     C_fem, err = fem.normal_compliance_with_error(E1, nu1, binder.shear, nu2, h0, d, a)
     C_fem = float(C_fem)
@@ -320,16 +321,16 @@ def tangential_law(G1, nu1, G2, *, a, h0, d, model="vector") -> TangentialLaw:
     G1 particle shear modulus, nu1 its Poisson ratio, G2 binder shear modulus;
     keyword-only, no default: a bond radius, h0 binder thickness on the axis, d shape
     parameter; ``model`` of
-    :func:`bindercontact.tangential.solve` (``"vector"``: both traction components,
+    :func:`bindercontact.reduced.tangential.solve` (``"vector"``: both traction components,
     the full Cerruti tensor; ``"scalar"``: eq. (12) as posed), solved at its default
     resolution; a missed tolerance is reported in ``accurate.converged``, not warned.
     ``interpolated`` and ``corrected``: the vector model's fast laws
-    (:func:`bindercontact.interpolated.tangential_compliance_with_bound`,
-    :func:`bindercontact.corrected.tangential_compliance_with_bound`).
+    (:func:`bindercontact.fastlaw.interpolated.tangential_compliance_with_bound`,
+    :func:`bindercontact.fastlaw.corrected.tangential_compliance_with_bound`).
     Scalars in any consistent units; raises ValueError on bad input.
     """
-    from . import closed_form as cf
-    from . import tangential
+    from bindercontact import closed_form as cf
+    from bindercontact.reduced import tangential
 
     G1, nu1, G2, a, h0, d = _scalars("tangential", G1=G1, nu1=nu1, G2=G2, a=a, h0=h0, d=d)
     names, values = ("G1", "nu1", "G2", "a", "h0", "d"), (G1, nu1, G2, a, h0, d)

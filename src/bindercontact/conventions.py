@@ -5,6 +5,9 @@ Plain text and no dependencies: ``bindercontact normal --help`` and
 report prints all of them, and the library's docstrings refer here.
 """
 
+#: The two loads every model family solves: approach (normal) and sliding (tangential).
+PROBLEMS = ("normal", "tangential")
+
 #: (symbol, meaning) pairs, in the order the report shows them.
 CONVENTIONS = [
     ("units", "any consistent set; with SI inputs (Pa, m) compliances are in m/N and stiffnesses in N/m."),

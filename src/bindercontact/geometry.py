@@ -38,7 +38,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ._checks import broadcast, nonnegative, positive
+from bindercontact._checks import broadcast, nonnegative, positive
 
 __all__ = ["Bridge", "bridge", "equivalent_radius", "bridge_volume"]
 

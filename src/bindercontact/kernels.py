@@ -26,7 +26,7 @@ from __future__ import annotations
 import numpy as np
 from scipy.special import ellipkm1
 
-from ._checks import as_float_array, broadcast, choice, in_range, nonnegative
+from bindercontact._checks import as_float_array, broadcast, choice, in_range, nonnegative
 
 SQRT2 = np.sqrt(2.0)
 

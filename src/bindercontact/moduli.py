@@ -20,7 +20,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from ._checks import poisson_ratio, positive
+from bindercontact._checks import poisson_ratio, positive
 
 
 def shear_modulus(E, nu) -> np.ndarray:

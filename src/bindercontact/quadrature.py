@@ -38,7 +38,7 @@ from functools import lru_cache
 
 import numpy as np
 
-from ._checks import frozen, in_range, integer
+from bindercontact._checks import frozen, in_range, integer
 
 
 @lru_cache(maxsize=64)

@@ -23,17 +23,17 @@ Geometry (exactly one of):
   :func:`~bindercontact.chooser.tangential`): with ``rtol`` (default 0.01) each spring
   gets the cheapest model whose relative error bound against full elasticity is <=
   rtol (the chooser is held to rtol/(1 + rtol) on C, so that k = 1/(2C) meets rtol).
-  Inside the validated box (:data:`bindercontact.envelope.BOX`: h0/a in [0.01, 0.25],
+  Inside the validated box (:data:`bindercontact.fastlaw.envelope.BOX`: h0/a in [0.01, 0.25],
   nu2 in [0, 0.45], E1/M2 and G1/G2 in [0.01, 100], d in [0, 0.9], nu1 in [0, 0.4]) the
   tabulated edge-aware law (``layer_interpolated``) meets 1 % at the cost of a table
   look-up nearly everywhere (not at the corner of thick, nearly incompressible binder).
   Contacts only FEM can serve raise
-  :class:`~bindercontact.chooser.FEMRequired` (how many, which bound of the box, the
+  :class:`~bindercontact.errors.FEMRequired` (how many, which bound of the box, the
   cost) unless ``allow_fem=True``. ``rtol=None``: the model of smallest bound at table
   cost, bound NaN outside the box.
 * ``R``: two spheres of radius R bonded over r <= a <= R, half-gap h(r) = h0 + R -
   sqrt(R^2 - r^2), h0 >= 0 (touching grains included; every d). The law is the
-  sphere-gap reduced model (:mod:`bindercontact.spheres`, numerical error estimate held
+  sphere-gap reduced model (:mod:`bindercontact.reduced.spheres`, numerical error estimate held
   to 1e-8), whose modelling error against full elasticity is not tabulated: the bound
   is NaN and ``rtol`` must be None. It has no vector path: one normal and one
   tangential solve per distinct contact (rows equal in all inputs are solved once),
@@ -51,8 +51,10 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from . import chooser, moduli, spheres
-from ._checks import ToleranceWarning, as_float_array, broadcast, poisson_ratio, positive
+from bindercontact import chooser, moduli
+from bindercontact._checks import as_float_array, broadcast, poisson_ratio, positive
+from bindercontact.errors import FEMRequired, ToleranceWarning
+from bindercontact.reduced import spheres
 
 __all__ = ["BondSprings", "bond_springs"]
 
@@ -94,14 +96,14 @@ def _profile_springs(E1, nu1, G1, G2, M2, nu2, a, h0, d, rtol, allow_fem) -> Bon
     for problem, law, first, second in (("normal", chooser.normal, E1, M2), ("tangential", chooser.tangential, G1, G2)):
         try:
             laws[problem] = law(first, nu1, second, h0=h0, d=d, a=a, nu2=nu2, rtol=rtol_c, allow_fem=allow_fem)
-        except chooser.FEMRequired as exc:
+        except FEMRequired as exc:
             needs.append(exc)
     if needs:
         outside = {}
         for exc in needs:
             for k, v in exc.outside.items():
                 outside[k] = outside.get(k, 0) + v
-        raise chooser.FEMRequired(f"for rtol={rtol:g} on kn, ks (rtol/(1 + rtol) on the compliances): "
+        raise FEMRequired(f"for rtol={rtol:g} on kn, ks (rtol/(1 + rtol) on the compliances): "
                                   + " And: ".join(str(e) for e in needs), sum(e.count for e in needs),
                                   sum(e.seconds for e in needs), outside)
     n, t = laws["normal"], laws["tangential"]
@@ -117,7 +119,7 @@ def _profile_springs(E1, nu1, G1, G2, M2, nu2, a, h0, d, rtol, allow_fem) -> Bon
 
 def _sphere_gap_springs(E1, nu1, G1, G2, M2, R, a, h0) -> BondSprings:
     """The sphere-gap reduced model, solved once per distinct contact (no vector path exists)."""
-    R, a, h0 = spheres._geometry(R, a, h0, "sphere")  # a <= R, h0 >= 0, named errors
+    R, a, h0 = spheres.checked_geometry(R, a, h0, "sphere")  # a <= R, h0 >= 0, named errors
     columns = broadcast(E1=E1, nu1=nu1, G1=G1, G2=G2, M2=M2, R=R, a=a, h0=h0)
     shape = columns[0].shape
     rows, inverse = np.unique(np.stack([c.ravel() for c in columns], axis=1), axis=0, return_inverse=True)

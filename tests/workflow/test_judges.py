@@ -13,9 +13,9 @@ import pytest
 import bindercontact.replication.stages as stages
 
 #: Modules whose use inside a judge would mean it computes instead of reading.
-SOLVERS = ("bindercontact.normal", "bindercontact.tangential", "bindercontact.fem", "bindercontact.cerruti",
-           "bindercontact.closed_form", "bindercontact.kernels", "bindercontact.quadrature", "bindercontact.gauss",
-           "bindercontact.moduli", "bindercontact.contact_law", "scipy")
+SOLVERS = ("bindercontact.reduced", "bindercontact.layer", "bindercontact.fem", "bindercontact.cerruti",
+           "bindercontact.closed_form", "bindercontact.kernels", "bindercontact.quadrature", "bindercontact.moduli",
+           "bindercontact.contact_law", "scipy")
 PIPELINE = "bindercontact.replication"
 
 

@@ -7,7 +7,7 @@ import pytest
 import xarray as xr
 from scipy.integrate import quad
 
-from bindercontact import grain_law
+from bindercontact.grains import law as grain_law
 from bindercontact.moduli import constrained_modulus, shear_modulus
 from bindercontact.replication import claims
 from bindercontact.replication.stages import dem

@@ -8,11 +8,11 @@ import numpy as np
 import pytest
 import yaml
 
-from bindercontact import corrected as co
-from bindercontact import interpolated as ip
-from bindercontact import normal, tangential
-from bindercontact import table_validation as tv
+from bindercontact.fastlaw import corrected as co
+from bindercontact.fastlaw import interpolated as ip
+from bindercontact.reduced import normal, tangential
 from bindercontact.replication import archive, claims, io, reproducibility
+from bindercontact.replication import table_validation as tv
 from bindercontact.replication.stages import fastlaw as fl
 from bindercontact.replication.stages.fastlaw import rebuild
 from bindercontact.replication.stages.fastlaw import tables as flt
@@ -190,7 +190,7 @@ def test_a_point_above_the_stated_bound_is_reported(validation, slice_ds):
 
 
 # ------------------------------------------------------------------- cost ---
-@pytest.mark.filterwarnings("ignore::bindercontact._checks.ToleranceWarning")  # the tiny reference is coarse
+@pytest.mark.filterwarnings("ignore::bindercontact.errors.ToleranceWarning")  # the tiny reference is coarse
 def test_cost_dataset_and_its_judge():
     ds = fl.cost_dataset(contacts=300, seed=1, box={**BOX, "face_fraction": 0.0}, repeats=1,
                          solver_points={"normal": 2, "tangential": 1},

@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 
 from bindercontact import closed_form as cf
-from bindercontact import normal as nm
+from bindercontact.reduced import normal as nm
 from bindercontact.replication import claims, io
 from bindercontact.replication.stages import normal as sn
 from bindercontact.replication.sweeps import ratio_grid

@@ -24,8 +24,9 @@ import sys
 import numpy as np
 from bond_springs_cost import bonds  # this folder's benchmark: the same bonds
 
-from bindercontact import bond_springs, interpolated, moduli
+from bindercontact import bond_springs, moduli
 from bindercontact import closed_form as cf
+from bindercontact.fastlaw import interpolated
 
 
 def laws(E1, nu1, G2, nu2, a, h0, d):

@@ -1,8 +1,8 @@
 """Wall time of one FEM solve with its error estimate, per contact, on one thread.
 
 The cost :data:`bindercontact.chooser.FEM_SECONDS` states: FEM of the normal and the
-tangential joint (:func:`bindercontact.fem.normal_compliance_with_error`,
-:func:`bindercontact.fem.tangential_compliance_with_error`) at asphalt-mastic bonds
+tangential joint (:func:`bindercontact.fem.normal.normal_compliance_with_error`,
+:func:`bindercontact.fem.normal.tangential_compliance_with_error`) at asphalt-mastic bonds
 (aggregate E1 = 60 GPa, nu1 = 0.2; mastic G2 = 100 MPa, nu2 = 0.4; a = 4 mm), each
 geometry solved cold (mesh caches cleared: in a packing every bond has its own
 geometry). Prints one line per solve and the median and largest time per problem.
@@ -14,7 +14,9 @@ import time
 
 import numpy as np
 
-from bindercontact import fem, fem_tangential, moduli
+from bindercontact import moduli
+from bindercontact.fem import normal as fem
+from bindercontact.fem import tangential as fem_tangential
 
 E1, NU1, G2, NU2, A = 60e9, 0.2, 100e6, 0.4, 4e-3
 GEOMETRIES = [(0.3, 0.2), (0.1, 0.95), (0.02, 0.5), (0.25, 0.0)]  # (h0/a, d)

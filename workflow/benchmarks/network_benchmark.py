@@ -1,4 +1,4 @@
-"""Time the static solve of a bonded packing's stiffness (bindercontact.network), single-threaded.
+"""Time the static solve of a bonded packing's stiffness (bindercontact.dem.network), single-threaded.
 
 Usage (run with OPENBLAS_NUM_THREADS=1 OMP_NUM_THREADS=1 for one core):
 
@@ -18,8 +18,8 @@ import itertools
 
 import numpy as np
 
-from bindercontact.network import effective_stiffness
-from bindercontact.timing import median_seconds
+from bindercontact.dem.network import effective_stiffness
+from bindercontact.replication.timing import median_seconds
 
 
 def jittered_lattice(cells, L=2.1e-3, jitter=0.15, seed=1):

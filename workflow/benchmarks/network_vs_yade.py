@@ -5,7 +5,7 @@ Usage:
     python workflow/benchmarks/network_vs_yade.py results/dem/bridges.nc results/dem/loading
 
 For each law in ``bridges.nc`` (spheres, cell, bonds, kn and ks), solves the relaxed
-stiffness with :func:`bindercontact.network.effective_stiffness` and compares its
+stiffness with :func:`bindercontact.dem.network.effective_stiffness` and compares its
 normal block D_kl (sigma_kk / eps_l) with YADE's, ``D`` in ``<loading>/<law>.nc``
 (three uniaxial strains relaxed in YADE to the stage's unbalanced-force threshold).
 Prints, per law, D_static / D_yade - 1 on the diagonal and off it, YADE's own asymmetry
@@ -20,7 +20,7 @@ from pathlib import Path
 import numpy as np
 import xarray as xr
 
-from bindercontact.network import effective_stiffness
+from bindercontact.dem.network import effective_stiffness
 
 
 def main():

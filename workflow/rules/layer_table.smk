@@ -1,4 +1,4 @@
-# The layer model at closed-form cost (bindercontact.layer_interpolated): its table built
+# The layer model at closed-form cost (bindercontact.fastlaw.layer_interpolated): its table built
 # from the layer model's node solves (`layer_table_chunk`, n_chunks jobs per problem),
 # written by `layer_table_file` to results/ (never into the package: `make layer-tables`
 # copies it to src/bindercontact/data/layer_table/), and the package tables' held-out

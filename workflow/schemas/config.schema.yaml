@@ -178,7 +178,7 @@ definitions:
           bound_factor: {type: number, minimum: 1, maximum: 100}
           chunk_points: {type: integer, minimum: 1, maximum: 100000}
   normal_table_resolution:
-    description: "resolution of bindercontact.normal.accurate_operator"
+    description: "resolution of bindercontact.reduced.normal.accurate_operator"
     type: object
     additionalProperties: false
     required: [levels, order, grading, coarse]
@@ -486,7 +486,7 @@ properties:
       n_points: {type: integer, minimum: 1}
       seed: {type: integer, minimum: 0}
   layer_table:
-    description: "the layer model's table (bindercontact.layer_interpolated): nodes, chunks, bound, validation"
+    description: "the layer model's table (bindercontact.fastlaw.layer_interpolated): nodes, chunks, bound, validation"
     type: object
     additionalProperties: false
     required: [counts, n_chunks, calibration_points, calibration_seed, factor, layer_margin, n_points, seed, timed_contacts, timed_repeats]

@@ -1,12 +1,12 @@
 """The dvorkin stage: Dvorkin's contact-cement law, as coded by rockphypy and open_petro_elastic,
-against the exact touching-grain model (:mod:`bindercontact.spheres`), and the film-to-touching sweep.
+against the exact touching-grain model (:mod:`bindercontact.reduced.spheres`), and the film-to-touching sweep.
 
 Both libraries are called as they are: ``rockphypy.GM.contactcement`` gives K_dry, G_dry
 of a pack from the moduli and the porosity, and the factors are recovered from them,
 Ŝn = 6 K/(C_n (1 - phi_c) M_c), Ŝτ = 20 (G - 3K/5)/(3 C_n (1 - phi_c) G_c);
 ``open_petro_elastic``'s ``normal_stiffness``/``shear_stiffness`` give them directly and
 ``contact_cement`` the moduli. The conversion to a contact compliance is
-:mod:`bindercontact.dvorkin`'s (1/C_z = 2 pi R M_c Ŝn, 1/C_x = 2 pi R G_c Ŝτ). Moduli in
+:mod:`bindercontact.grains.dvorkin`'s (1/C_z = 2 pi R M_c Ŝn, 1/C_x = 2 pi R G_c Ŝτ). Moduli in
 GPa, lengths in units of R, compliances in 1/(GPa R). The verification of the solver
 itself is :mod:`bindercontact.replication.stages.dvorkin_verification`.
 """
@@ -22,8 +22,8 @@ from open_petro_elastic.material.sandstone import contact_cement, hertz_mindlin
 from rockphypy import GM
 
 from bindercontact import closed_form as cf
-from bindercontact import dvorkin as D
-from bindercontact import normal, spheres, tangential
+from bindercontact.grains import dvorkin as D
+from bindercontact.reduced import normal, spheres, tangential
 from bindercontact.replication import claims
 from bindercontact.replication.sweeps import coords, ratio_grid
 

@@ -1,9 +1,9 @@
-"""The dvorkin stage's evidence for the sphere-gap solvers of :mod:`bindercontact.spheres`.
+"""The dvorkin stage's evidence for the sphere-gap solvers of :mod:`bindercontact.reduced.spheres`.
 
 Scenes are given in Dvorkin's variables: ``alpha = a/R`` and ``Lambda``, with R = 1,
 E1 = 1 (normal: E2 = pi Lambda E1/(2 (1 - nu1^2)), so Λn = Lambda) and G1 = 1 (tangential:
 G2 = pi Lambda G1, Λτ = Lambda). Checks: eq. (7)'s solvers for h0 > 0, d < 1; the film
-thinning to touching; a second discretisation (:mod:`bindercontact.spheres_check`);
+thinning to touching; a second discretisation (:mod:`bindercontact.replication.spheres_check`);
 convergence against a much finer reference; the rigid-bond and rigid-particle limits;
 and the axis layer of the touching pair (q(0)/lam and lam Q - ln lam tend to constants).
 """
@@ -14,8 +14,8 @@ import numpy as np
 import xarray as xr
 
 from bindercontact import closed_form as cf
-from bindercontact import normal, spheres, spheres_check, tangential
-from bindercontact.replication import claims
+from bindercontact.reduced import normal, spheres, tangential
+from bindercontact.replication import claims, spheres_check
 from bindercontact.replication.sweeps import coords
 
 PROBLEMS = ["normal", "tangential"]

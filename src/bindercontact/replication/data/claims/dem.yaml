@@ -59,7 +59,7 @@
   where: "Dvorkin's contact-cement model (Rock Physics Handbook, §5.4): K_dry, G_dry of a random pack of identical cemented grains"
   statement: "the contact-cement effective medium gives the dry moduli of a cemented grain pack"
   paper_value: "K = C_n (1 - phi) M_c Sn/6, G = 3K/5 + 3 C_n (1 - phi) G_c St/20"
-  method: "Dvorkin's K_dry, G_dry (uniform strain over the pack, bindercontact.dvorkin.pack_moduli) with the DEM packing's own coordination number and porosity, the mean radius and the contact of Dvorkin's law's mean kn, ks, against the DEM packing's K and G (from its E and nu) with the same contact law"
+  method: "Dvorkin's K_dry, G_dry (uniform strain over the pack, bindercontact.grains.dvorkin.pack_moduli) with the DEM packing's own coordination number and porosity, the mean radius and the contact of Dvorkin's law's mean kn, ks, against the DEM packing's K and G (from its E and nu) with the same contact law"
   tolerance: "reproduced if both K and G are within 10 % of the DEM packing's"
   criteria: {tolerance: 0.1}
   explanation: "The effective medium assumes every grain moves with the mean strain; in the DEM packing the grains relax (non-affine motion), which lowers the moduli most in shear and most at low coordination."

@@ -9,7 +9,7 @@
   tolerance: "max error <= 1e-10 at every point, normal and tangential"
 - id: fastlaw-interpolated-bound
   stage: fastlaw
-  where: "library: the interpolated law's stated error bound (bindercontact.interpolated, returned by *_with_bound)"
+  where: "library: the interpolated law's stated error bound (bindercontact.fastlaw.interpolated, returned by *_with_bound)"
   statement: "every value of the interpolated law is within its stated relative error bound"
   paper_value: "not in the paper"
   method: "the same held-out points: count of errors above the table file's error_bound, with the reference's own error estimate beside it"
@@ -25,7 +25,7 @@
   tolerance: "max error <= 3e-3, normal and tangential"
 - id: fastlaw-corrected-bound
   stage: fastlaw
-  where: "library: the corrected form's stated error bound (bindercontact.corrected)"
+  where: "library: the corrected form's stated error bound (bindercontact.fastlaw.corrected)"
   statement: "every value of the corrected closed form is within its stated relative error bound"
   paper_value: "not in the paper"
   method: "the same held-out points: count of errors above the stated bound of corrected.json"

@@ -13,7 +13,7 @@ runs this script in a subprocess and reads the result. A job is a JSON object wh
              periodic cell, ramped then held while the particles relax (local
              damping) to a small unbalanced force: returns the Love-Weber stress of
              each of the three states (the static solve of the same network,
-             :func:`bindercontact.network.effective_stiffness`, gives the same stiffness
+             :func:`bindercontact.dem.network.effective_stiffness`, gives the same stiffness
              to first order in the strain);
 ``bond``     two spheres and one bond; the second sphere is moved in tension,
              compression and shear: returns the measured forces and displacements.

@@ -3,7 +3,7 @@ r"""The adequacy stage: the paper's reduced model (7) against full axisymmetric 
 Eq. (7) idealises the joint three ways: the particle is a half-space loaded by
 normal pressure only (the bonded interface's shear is dropped), the binder is in
 uniaxial strain (w2 = h p/E2, no bulging at its free edge), and E1, E2 are moduli of
-the right kind. The finite-element reference (:mod:`bindercontact.fem`) makes none of
+the right kind. The finite-element reference (:mod:`bindercontact.fem.normal`) makes none of
 these choices. Modules: ``datasets`` (the sweep, the thin-layer limit, the punch
 checks, the FEM's convergence), ``cost`` (the cost per point of each model, timings
 only), ``judges`` (the verdicts, read from the datasets),

@@ -1,7 +1,7 @@
 r"""The contact law that chooses its model (:mod:`bindercontact.chooser`): its envelope, validation and map.
 
 * :func:`envelope_dataset`: the modelling-error envelope of a reduced model
-  (:mod:`bindercontact.envelope`) at its nodes, from the layer model; :func:`write_envelope`
+  (:mod:`bindercontact.fastlaw.envelope`) at its nodes, from the layer model; :func:`write_envelope`
   writes it as the package data file.
 * :func:`envelope_validation_dataset`: the package envelope against the reduced model's
   error at random points of the box (layer model as reference, a seed not used to build
@@ -21,7 +21,8 @@ import time
 import numpy as np
 import xarray as xr
 
-from bindercontact import chooser, envelope, moduli
+from bindercontact import chooser, moduli
+from bindercontact.fastlaw import envelope
 from bindercontact.replication import claims, reproducibility
 
 _ONE = {"units": "1"}
@@ -31,7 +32,7 @@ _MODEL = {**_ONE, "long_name": "model, cheapest first"}
 
 
 def envelope_dataset(problem, h0, nu2, log10_ratio, d, nu1) -> xr.Dataset:
-    """Node values of ``problem``'s envelope (:func:`bindercontact.envelope.node_values`) over
+    """Node values of ``problem``'s envelope (:func:`bindercontact.fastlaw.envelope.node_values`) over
     the nodes ``h0``, ``nu2``, ``log10_ratio``, maximized over the grids ``d`` and ``nu1``."""
     v = envelope.node_values(problem, h0, nu2, log10_ratio, d, nu1)
     return xr.Dataset(

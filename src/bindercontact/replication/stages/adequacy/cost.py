@@ -8,10 +8,11 @@ import numpy as np
 import xarray as xr
 
 from bindercontact import closed_form as cf
-from bindercontact import fem, normal
+from bindercontact.fem import normal as fem
+from bindercontact.reduced import normal
 from bindercontact.replication.stages.adequacy.common import ONE, TIMED
 from bindercontact.replication.stages.adequacy.datasets import binder_moduli
-from bindercontact.timing import median_seconds
+from bindercontact.replication.timing import median_seconds
 
 
 def cost_dataset(point, nu1, grading, target_grading, L, repeats_closed, repeats_reduced,

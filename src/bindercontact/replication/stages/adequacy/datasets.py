@@ -25,7 +25,9 @@ import numpy as np
 import xarray as xr
 
 from bindercontact import closed_form as cf
-from bindercontact import fem, moduli, normal
+from bindercontact import moduli
+from bindercontact.fem import normal as fem
+from bindercontact.reduced import normal
 from bindercontact.replication.stages.adequacy.common import C_UNITS, COMPARED, ONE, fem_sweep_dataset, sweep_grid
 
 
@@ -48,7 +50,7 @@ def sweep_dataset(h0, nu2, stiffness_ratio, d, nu1, grading, L) -> xr.Dataset:
 
     a = 1, G2 = 1; E1 = ratio * M2(nu2). Each FEM point is solved at ``grading`` and
     at ``grading * sqrt(2)``; the relative difference is its error estimate
-    (:func:`bindercontact.fem.normal_compliance_with_error`).
+    (:func:`bindercontact.fem.normal.normal_compliance_with_error`).
     """
     H, N, K, D = sweep_grid(h0, nu2, stiffness_ratio, d)
     M2, Y2 = binder_moduli(1.0, N)

@@ -1,4 +1,4 @@
-r"""Adequacy set "layer": the edge-aware layer model (:mod:`bindercontact.layer`) against FEM.
+r"""Adequacy set "layer": the edge-aware layer model (:mod:`bindercontact.layer.normal`) against FEM.
 
 Held-out validation: ``n_points`` joints drawn at random (seeded) over the box
 h0/a, nu2, log10(E1/M2), d, nu1 (uniform in each; E1/M2 the particle's Young's
@@ -19,7 +19,10 @@ from __future__ import annotations
 import numpy as np
 import xarray as xr
 
-from bindercontact import fem, layer, moduli, normal
+from bindercontact import moduli
+from bindercontact.fem import normal as fem
+from bindercontact.layer import normal as layer
+from bindercontact.reduced import normal
 from bindercontact.replication import claims
 
 _ONE = {"units": "1"}
@@ -46,7 +49,7 @@ def layer_validation_dataset(n_points, seed, h0_range, nu2_range, log10_ratio_ra
     that chunks computed side by side and gathered along ``point`` give the whole set.
 
     ``*_range``: (low, high) of each coordinate of the box; ``fem_grading``, ``fem_L``:
-    FEM resolution (:class:`bindercontact.fem_mesh.Resolution`); ``modes``,
+    FEM resolution (:class:`bindercontact.fem.mesh.Resolution`); ``modes``,
     ``lens_modes``: the layer model served (its estimate from ``modes - 2``);
     ``mode_study``: the binder modes of the convergence study (ascending).
     """

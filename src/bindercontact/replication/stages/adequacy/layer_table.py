@@ -1,7 +1,7 @@
-r"""The layer model at closed-form cost (:mod:`bindercontact.layer_interpolated`): its table and validation.
+r"""The layer model at closed-form cost (:mod:`bindercontact.fastlaw.layer_interpolated`): its table and validation.
 
 * :func:`layer_table_chunk_dataset`: q = ln(C_layer/C_reduced) and the layer bound
-  (:func:`bindercontact.envelope.layer_bound`) at one chunk of the table's nodes
+  (:func:`bindercontact.fastlaw.envelope.layer_bound`) at one chunk of the table's nodes
   (the node grid flattened in C order, split into ``n_chunks`` consecutive chunks).
 * :func:`write_layer_table`: joins the chunks, takes the Chebyshev coefficients, sets
   the table's bound from seeded calibration points and writes the table file.
@@ -10,7 +10,7 @@ r"""The layer model at closed-form cost (:mod:`bindercontact.layer_interpolated`
   rebuild.
 * :func:`judge_layer_table_claims`: the verdicts.
 
-The box is :data:`bindercontact.envelope.BOX` (ratio E1/M2 normal, G1/G2 tangential);
+The box is :data:`bindercontact.fastlaw.envelope.BOX` (ratio E1/M2 normal, G1/G2 tangential);
 units a = 1, G2 = 1; all quantities dimensionless.
 """
 
@@ -22,19 +22,20 @@ import time
 import numpy as np
 import xarray as xr
 
-from bindercontact import __version__, chebyshev, envelope, layer_interpolated, moduli, table_validation
-from bindercontact.layer_interpolated import AXES, Table, nu2_coordinate
-from bindercontact.replication import claims, reproducibility
-from bindercontact.table_build import write_table
-from bindercontact.timing import median_seconds
+from bindercontact import __version__, chebyshev, moduli
+from bindercontact.fastlaw import envelope, layer_interpolated
+from bindercontact.fastlaw.layer_interpolated import AXES, Table, nu2_coordinate
+from bindercontact.replication import claims, reproducibility, table_validation
+from bindercontact.replication.table_build import write_table
+from bindercontact.replication.timing import median_seconds
 
 _ONE = {"units": "1"}
-#: The nu2 axis per problem (:func:`bindercontact.layer_interpolated.nu2_coordinate`).
+#: The nu2 axis per problem (:func:`bindercontact.fastlaw.layer_interpolated.nu2_coordinate`).
 NU2_MAP = {"normal": "constrained", "tangential": "linear"}
 
 
 def box(problem: str) -> tuple[np.ndarray, np.ndarray]:
-    """(lo, hi) of the box in the table's coordinates (:data:`~bindercontact.layer_interpolated.AXES`)."""
+    """(lo, hi) of the box in the table's coordinates (:data:`~bindercontact.fastlaw.layer_interpolated.AXES`)."""
     b = envelope.BOX
     lo = [b["h0"][0], float(nu2_coordinate(b["nu2"][0], NU2_MAP[problem])), np.log10(b["ratio"][0]), b["d"][0],
           b["nu1"][0]]
@@ -102,7 +103,7 @@ def random_coordinates(problem: str, n_points: int, seed: int) -> list[np.ndarra
 
 def write_layer_table(*chunks: xr.Dataset, path, calibration_points, calibration_seed, factor, layer_margin) -> None:
     """The table file from the node chunks: coefficients, layer bound at the nodes, and
-    ``table_bound`` = :func:`bindercontact.table_validation.error_bound` (``factor`` times the
+    ``table_bound`` = :func:`bindercontact.replication.table_validation.error_bound` (``factor`` times the
     largest |C_table/C_layer - 1| at ``calibration_points`` random points from ``calibration_seed``)."""
     problem = chunks[0].attrs["problem"]
     counts, grid_q, grid_b = node_grids(chunks)

@@ -1,11 +1,11 @@
 r"""The adequacy stage's set "layer_tangential": the edge-aware tangential layer model against mode-1 FEM.
 
-Held-out validation of :mod:`bindercontact.layer_tangential`: ``n_points`` joints
+Held-out validation of :mod:`bindercontact.layer.tangential`: ``n_points`` joints
 drawn at random (seeded) over the box h0/a, nu2, log10(G1/G2), d, nu1 (uniform in
 each). No point of this set was used to build or tune the model: it has no fitted
 constant, and its error estimate is the mode-truncation difference
 ``|C(n) - C(n - 2)|/C``. Each point is solved by mode-1 FEM with its error estimate
-(:func:`bindercontact.fem.tangential_compliance_with_error`), by the layer model at the
+(:func:`bindercontact.fem.normal.tangential_compliance_with_error`), by the layer model at the
 modes of ``mode_study`` (its convergence), and by the reduced vector model
 (10)–(14) for comparison. The points are computed in ``n_chunks`` chunks (one job
 each), joined along ``point`` by :func:`bindercontact.replication.sweeps.gather`;
@@ -23,7 +23,9 @@ from __future__ import annotations
 import numpy as np
 import xarray as xr
 
-from bindercontact import fem, layer_tangential, tangential
+from bindercontact.fem import normal as fem
+from bindercontact.layer import tangential as layer_tangential
+from bindercontact.reduced import tangential
 from bindercontact.replication.stages.adequacy.layer import draw_points, layer_accuracy_claims, layer_comparison_dataset
 
 _ONE = {"units": "1"}
@@ -38,7 +40,7 @@ def layer_tangential_validation_dataset(n_points, seed, h0_range, nu2_range, log
 
     ``*_range``: (low, high) of each coordinate of the box (``log10_ratio_range`` of
     log10(G1/G2)); ``fem_grading``, ``fem_L``: FEM resolution
-    (:class:`bindercontact.fem_mesh.Resolution`); ``modes``, ``lens_modes``: the layer
+    (:class:`bindercontact.fem.mesh.Resolution`); ``modes``, ``lens_modes``: the layer
     model served (its estimate from ``modes - 2``); ``mode_study``: the binder modes of
     the convergence study (ascending); ``chunk`` of ``n_chunks`` (0-based): which share
     of the points this call computes.

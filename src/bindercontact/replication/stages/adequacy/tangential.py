@@ -1,14 +1,14 @@
 r"""The adequacy stage's tangential set: the reduced tangential model against mode-1 elasticity.
 
 The reduced tangential model, eqs. (10)–(14) with the full Cerruti tensor
-(:mod:`bindercontact.tangential`, ``model="vector"``), idealises the joint under a
+(:mod:`bindercontact.reduced.tangential`, ``model="vector"``), idealises the joint under a
 tangential force T: the binder is in simple shear, u2 = h(r) q/G2 (11), and the
 particle is a half-space loaded by the tangential traction q alone. The binder
 transmits T at a lever arm h(a) from the mid-plane, which carries no moment (the
 antisymmetry of the joint makes its normal traction zero), so the interface must carry
 a moment h(a) T and the particle tilts; (10)–(14) leave the moment, the tilt, the
 binder's free edge and its normal stresses out. The finite-element reference
-(:func:`bindercontact.fem.tangential_compliance`, mode 1 of the axisymmetric body)
+(:func:`bindercontact.fem.normal.tangential_compliance`, mode 1 of the axisymmetric body)
 makes none of these choices.
 
 The sweep: over h0/a, nu2, the stiffness ratio G1/G2 and d, the compliance by FEM
@@ -26,7 +26,8 @@ import numpy as np
 import xarray as xr
 
 from bindercontact import closed_form as cf
-from bindercontact import fem, tangential
+from bindercontact.fem import normal as fem
+from bindercontact.reduced import tangential
 from bindercontact.replication import claims
 from bindercontact.replication.stages.adequacy.common import fem_sweep_dataset, sweep_grid, thickest_within, within
 from bindercontact.replication.stages.adequacy.common import listing as _listing
@@ -42,7 +43,7 @@ def tangential_adequacy_dataset(h0, nu2, stiffness_ratio, d, nu1, grading, L) ->
     ``nu1``: the particle's Poisson ratio; ``grading``, ``L``: the FEM's mesh grading and
     truncation radius (units of a). a = 1, G2 = 1. Each FEM point is solved at
     ``grading`` and at ``grading * sqrt(2)``; the relative difference is its error
-    estimate (:func:`bindercontact.fem.tangential_compliance_with_error`).
+    estimate (:func:`bindercontact.fem.normal.tangential_compliance_with_error`).
     """
     H, N, K, D = sweep_grid(h0, nu2, stiffness_ratio, d)
     C_fem, C_err = fem.tangential_compliance_with_error(K, nu1, 1.0, N, H, D, grading=grading, L=L)

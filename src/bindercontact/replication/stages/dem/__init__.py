@@ -17,8 +17,8 @@ import importlib
 
 #: The laws, cheapest first: the closed-form estimates of :mod:`bindercontact.closed_form`
 #: (normal and tangential), ``layer_interpolated``, the edge-aware model at closed-form cost
-#: (:mod:`bindercontact.layer_interpolated`), and ``layer``, the edge-aware binder model
-#: (:mod:`bindercontact.layer`, :mod:`bindercontact.layer_tangential`), the reference.
+#: (:mod:`bindercontact.fastlaw.layer_interpolated`), and ``layer``, the edge-aware binder model
+#: (:mod:`bindercontact.layer.normal`, :mod:`bindercontact.layer.tangential`), the reference.
 #: Defined here, not in :mod:`.bridges`, so that the workflow reads them without
 #: importing the stage's numerics (every cluster job parses the workflow twice).
 #: The YADE scene script (package data of :mod:`bindercontact.replication`) that
@@ -28,7 +28,7 @@ LAWS = ("best", "corrected", "interpolated", "layer_interpolated", "layer")
 REFERENCE = "layer"
 
 #: The cemented-sand scene's laws (:mod:`.cement`), cheapest first: ``grain_closed_form``
-#: (C1 + C2 over the actual gap, :mod:`bindercontact.grain_law`), ``dvorkin`` (Dvorkin's
+#: (C1 + C2 over the actual gap, :mod:`bindercontact.grains.law`), ``dvorkin`` (Dvorkin's
 #: fitted factors, open_petro_elastic) and ``grain``, the sphere-gap solver, the reference.
 CEMENT_LAWS = ("grain_closed_form", "dvorkin", "grain")
 CEMENT_REFERENCE = "grain"

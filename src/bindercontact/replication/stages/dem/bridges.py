@@ -13,12 +13,12 @@ flag ``capped``).
 Stiffness by law: C = delta/P of one particle (its centroid against the mid-plane),
 so the spring between the centres is k = 1/(2 C) (N/m), normal and tangential. The laws
 (:data:`~bindercontact.replication.stages.dem.LAWS`): the closed-form estimates,
-``layer_interpolated`` (the edge-aware model tabulated, :mod:`bindercontact.layer_interpolated`)
+``layer_interpolated`` (the edge-aware model tabulated, :mod:`bindercontact.fastlaw.layer_interpolated`)
 and the reference ``layer``.
 E1 is the particle's Young's modulus, E2 the binder's constrained modulus (3). Cost:
 the median wall time of one vectorised call for all bridges, per bridge (s). The
 reference law ``layer`` (the edge-aware binder model, normal and tangential) is
-validated against FEM in the box :data:`bindercontact.envelope.BOX`; each bridge is
+validated against FEM in the box :data:`bindercontact.fastlaw.envelope.BOX`; each bridge is
 flagged inside or outside it, and each layer compliance carries its error estimate
 (modes n against n - 2).
 """
@@ -32,11 +32,14 @@ import xarray as xr
 from scipy.spatial import cKDTree
 
 from bindercontact import closed_form as cf
-from bindercontact import envelope, geometry, layer, layer_interpolated, layer_tangential
+from bindercontact import geometry
+from bindercontact.fastlaw import envelope, layer_interpolated
+from bindercontact.layer import normal as layer
+from bindercontact.layer import tangential as layer_tangential
 from bindercontact.moduli import constrained_modulus, shear_modulus
 from bindercontact.replication.stages.dem import LAWS, REFERENCE
 from bindercontact.replication.stages.dem.yade_run import run_scene
-from bindercontact.timing import median_seconds
+from bindercontact.replication.timing import median_seconds
 
 ONE = {"units": "1"}
 
@@ -101,7 +104,7 @@ def _law_compliances(law, E1, nu1, G2, nu2, h0, d, a, modes_less=0):
 
 
 def in_validated_box(E1, nu1, G2, nu2, h0, d, a) -> np.ndarray:
-    """True for bridges inside :data:`bindercontact.envelope.BOX` for both loads
+    """True for bridges inside :data:`bindercontact.fastlaw.envelope.BOX` for both loads
     (normal ratio E1/M2, tangential G1/G2)."""
     G1, M2 = shear_modulus(E1, nu1), constrained_modulus(G2, nu2)
     return (envelope.in_box(h0 / a, nu2, E1 / M2, d, nu1) & envelope.in_box(h0 / a, nu2, G1 / G2, d, nu1))

@@ -47,23 +47,23 @@ shear modulus, M2 the cement's constrained modulus 2 G2 (1 - nu2)/(1 - 2 nu2), G
 shear modulus (Pa):
 
 * ``grain``, the reference: the exact reduced model for touching grains, the accurate
-  values of :func:`bindercontact.grain_law.normal_grain_law` and
-  :func:`~bindercontact.grain_law.tangential_grain_law` (sphere gap, h0 = 0; the
+  values of :func:`bindercontact.grains.law.normal_grain_law` and
+  :func:`~bindercontact.grains.law.tangential_grain_law` (sphere gap, h0 = 0; the
   sphere-gap solver's relative error estimate, held to 1e-8, kept per bridge);
 * ``grain_closed_form``: the closed form C1 + C2 with the binder term over the actual
-  gap, the one :mod:`bindercontact.grain_law` returns; at h0 = 0 the binder term is
+  gap, the one :mod:`bindercontact.grains.law` returns; at h0 = 0 the binder term is
   zero and C = C2 = (1 - nu1^2)/(2 a E1) (normal), (2 - nu1)/(8 a G1) (tangential);
 * ``dvorkin``: Dvorkin's fitted factors Ŝn(Λn, alpha), Ŝτ(Λτ, alpha, nu1) as
-  open_petro_elastic codes them (:func:`bindercontact.dvorkin.fitted_factor`),
+  open_petro_elastic codes them (:func:`bindercontact.grains.dvorkin.fitted_factor`),
   converted by C_z = 1/(2 pi R M2 Ŝn), C_x = 1/(2 pi R G2 Ŝτ)
-  (:func:`~bindercontact.dvorkin.normal_compliance_from_factor`,
-  :func:`~bindercontact.dvorkin.shear_compliance_from_factor`).
+  (:func:`~bindercontact.grains.dvorkin.normal_compliance_from_factor`,
+  :func:`~bindercontact.grains.dvorkin.shear_compliance_from_factor`).
 
 Cost: the wall time of computing every bridge's kn and ks, per bridge (s); the median
 of ``repeats`` calls for ``grain_closed_form`` and ``dvorkin``, one call for the solver.
 
 Effective medium (:func:`cement_moduli_dataset`): Dvorkin's K_dry, G_dry
-(:func:`bindercontact.dvorkin.pack_moduli`, uniform strain over a random pack of
+(:func:`bindercontact.grains.dvorkin.pack_moduli`, uniform strain over a random pack of
 identical grains) with the packing's own coordination number C_n = 2 N_bonds/N_grains
 and porosity, the grains of the mean radius and the contact of each law's mean
 stiffness (C_z = 1/(2 <kn>), C_x = 1/(2 <ks>)), against the DEM packing's
@@ -85,14 +85,17 @@ import time
 import numpy as np
 import xarray as xr
 
-from bindercontact import closed_form, dvorkin, grain_law, spheres
+from bindercontact import closed_form
 from bindercontact._checks import in_range, positive
 from bindercontact.geometry import equivalent_radius
+from bindercontact.grains import dvorkin
+from bindercontact.grains import law as grain_law
 from bindercontact.moduli import constrained_modulus, shear_modulus
+from bindercontact.reduced import spheres
 from bindercontact.replication.stages.dem import CEMENT_LAWS, CEMENT_REFERENCE
 from bindercontact.replication.stages.dem.bridges import pairs_within
 from bindercontact.replication.stages.dem.loading import law_moduli
-from bindercontact.timing import median_seconds
+from bindercontact.replication.timing import median_seconds
 
 ONE = {"units": "1"}
 GAP = "sphere"

@@ -1,16 +1,16 @@
 r"""What a DEM user pays per contact: the fast laws timed vectorized, the solvers per point.
 
-``n`` random contacts (:func:`bindercontact.table_validation.validation_points`, in
+``n`` random contacts (:func:`bindercontact.replication.table_validation.validation_points`, in
 units ``E2 = G2 = a = 1``) are evaluated in one vectorized call by the paper's
 closed form C1 + C2 (``"best"``), the corrected closed form and the interpolated law;
 the per-point cost is the median wall time over ``repeats`` calls divided by ``n``.
-The accurate solvers (library defaults: :func:`bindercontact.normal.compliance`,
-:func:`bindercontact.tangential.compliance` with model ``"vector"``) are timed per
+The accurate solvers (library defaults: :func:`bindercontact.reduced.normal.compliance`,
+:func:`bindercontact.reduced.tangential.compliance` with model ``"vector"``) are timed per
 point on the first ``solver_points`` contacts, after one untimed call that builds
 what a process builds once (operators, quadrature rules), in the same run, so that
 the ratio solver/law is measured on one machine at one load. Errors: every method against a
 reference solve (finer resolution,
-:func:`~bindercontact.table_validation.reference_compliance`) on that subset, and the
+:func:`~bindercontact.replication.table_validation.reference_compliance`) on that subset, and the
 closed forms against the interpolated law on all ``n`` contacts. Timings are
 single-threaded only if the process was started so (``OPENBLAS_NUM_THREADS=1``,
 recorded in the dataset); they are never used in test assertions, and the dataset
@@ -25,10 +25,11 @@ import time
 import numpy as np
 import xarray as xr
 
-from bindercontact import closed_form, normal, tangential
+from bindercontact import closed_form
+from bindercontact.reduced import normal, tangential
 from bindercontact.replication import claims
-from bindercontact.table_validation import reference_compliance, validation_points
-from bindercontact.timing import median_seconds
+from bindercontact.replication.table_validation import reference_compliance, validation_points
+from bindercontact.replication.timing import median_seconds
 
 FAST_METHODS = ("best", "corrected", "interpolated")
 METHODS = FAST_METHODS + ("solver",)

@@ -18,9 +18,9 @@ import json
 import numpy as np
 import xarray as xr
 
-from bindercontact import corrected as co
-from bindercontact import interpolated as ip
-from bindercontact import table_build as tb
+from bindercontact.fastlaw import corrected as co
+from bindercontact.fastlaw import interpolated as ip
+from bindercontact.replication import table_build as tb
 from bindercontact.replication.stages.fastlaw.tables import (
     AXES,
     ONE,

@@ -1,14 +1,14 @@
 r"""The package data of the fast laws, rebuilt from the solvers: tables, references, fits.
 
 Three files of ``bindercontact/data/tables`` come from here
-(:mod:`bindercontact.interpolated`, :mod:`bindercontact.corrected`):
+(:mod:`bindercontact.fastlaw.interpolated`, :mod:`bindercontact.fastlaw.corrected`):
 
 * ``normal_interpolated.npz``, ``tangential_interpolated.npz``: per piece of
   ``s = log10 eps`` the Chebyshev coefficients of ``F = ln(C/(C1 + C2))``, built one
   job per piece (:func:`piece_dataset`) and joined (:func:`write_table`) with their
   validated bound: ``bound_factor`` times the largest relative error against the
   accurate solver at the seeded held-out points of the validation design, rounded up
-  to one digit (:func:`bindercontact.table_validation.with_bound`). The reference
+  to one digit (:func:`bindercontact.replication.table_validation.with_bound`). The reference
   solves run in chunks of points (:func:`reference_dataset`).
 * ``corrected.json``: the five coefficients of each corrected closed form, a minimax
   fit to solver samples at compliance fractions ``t = C1/(C1 + C2)``
@@ -31,10 +31,10 @@ from importlib import resources
 import numpy as np
 import xarray as xr
 
-from bindercontact import corrected as co
-from bindercontact import interpolated as ip
-from bindercontact import table_build as tb
-from bindercontact import table_validation as tv
+from bindercontact.fastlaw import corrected as co
+from bindercontact.fastlaw import interpolated as ip
+from bindercontact.replication import table_build as tb
+from bindercontact.replication import table_validation as tv
 
 ONE = {"units": "1"}
 C_UNITS = {"normal": {"units": "1/(a E2)"}, "tangential": {"units": "1/(a G2)"}}
@@ -70,7 +70,7 @@ TIMINGS = ("build_seconds",)
 
 # ------------------------------------------------------------ round trip ---
 def table_dataset(table: dict, **attrs) -> xr.Dataset:
-    """A table's arrays (:mod:`bindercontact.table_build`) as a Dataset, ``attrs`` added."""
+    """A table's arrays (:mod:`bindercontact.replication.table_build`) as a Dataset, ``attrs`` added."""
     data = {}
     for key, value in table.items():
         if key in TEXT_FIELDS:
@@ -120,8 +120,9 @@ def joined_table(pieces) -> dict:
 # ------------------------------------------------------------ references ---
 def design_points(problem: str, spec: dict) -> dict:
     """The points of one validation set: ``{n, seed, box}`` (random, seeded,
-    :func:`~bindercontact.table_validation.validation_points`) or ``{edges, d, nu1}``
-    (every combination of eps = 10**edges, d and nu1, :func:`~bindercontact.table_validation.corner_points`)."""
+    :func:`~bindercontact.replication.table_validation.validation_points`) or ``{edges, d, nu1}``
+    (every combination of eps = 10**edges, d and nu1,
+    :func:`~bindercontact.replication.table_validation.corner_points`)."""
     if "edges" in spec:
         return tv.corner_points(problem, 10.0 ** np.asarray(spec["edges"], dtype=float), spec["d"], spec["nu1"])
     return tv.validation_points(spec["n"], spec["seed"], spec["box"])
@@ -131,7 +132,7 @@ def reference_dataset(problem: str, name: str, chunk: int, chunk_points: int, po
                       reference: dict) -> xr.Dataset:
     """The accurate solver at chunk ``chunk`` (``chunk_points`` points a chunk) of the
     validation set ``name`` (points: :func:`design_points`), at resolution ``reference``
-    (:func:`bindercontact.table_validation.reference_compliance`)."""
+    (:func:`bindercontact.replication.table_validation.reference_compliance`)."""
     pts = design_points(problem, points)
     part = slice(int(chunk) * int(chunk_points), (int(chunk) + 1) * int(chunk_points))
     pts = {k: np.asarray(v)[part] for k, v in pts.items()}
@@ -179,7 +180,7 @@ def write_table(*datasets, path, problem: str, validation: dict) -> dict:
     write it to ``path`` (``.npz``) with its bound; returns the table arrays.
 
     ``validation``: the design (``boxes``, ``corners``, ``reference``, ``bound_factor``);
-    the bound is :func:`~bindercontact.table_validation.with_bound` of the errors at
+    the bound is :func:`~bindercontact.replication.table_validation.with_bound` of the errors at
     every reference point. Prints the differences from the package's table.
     """
     table = joined_table(of_kind(datasets, "piece", problem))
@@ -204,7 +205,7 @@ def table_differences(a: dict, b: dict) -> list[str]:
 
 # ------------------------------------------------------------- corrected ---
 def fit_grid(grid: dict) -> tuple[list, list, list]:
-    """``(u, d, nu1)`` of :func:`bindercontact.table_build.fraction_grid` from the config's
+    """``(u, d, nu1)`` of :func:`bindercontact.replication.table_build.fraction_grid` from the config's
     ``{u: {lo, hi, n}, d: {lo, hi, n}, nu1: [...]}``."""
     triple = [[float(grid[k]["lo"]), float(grid[k]["hi"]), int(grid[k]["n"])] for k in ("u", "d")]
     return triple[0], triple[1], [float(v) for v in grid["nu1"]]

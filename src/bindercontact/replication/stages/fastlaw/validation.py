@@ -3,9 +3,9 @@ r"""Held-out validation of the fast laws against the accurate solvers, and its j
 :func:`validation_dataset` draws seeded random points per validation set (config
 ``fastlaw.validation``; seeds other than the tables' own validation, so none of these
 points was used to set a bound), solves each with the accurate solver
-(:func:`bindercontact.table_validation.reference_compliance`) and evaluates the
-package's interpolated law (:mod:`bindercontact.interpolated`) and corrected closed
-form (:mod:`bindercontact.corrected`) there:
+(:func:`bindercontact.replication.table_validation.reference_compliance`) and evaluates the
+package's interpolated law (:mod:`bindercontact.fastlaw.interpolated`) and corrected closed
+form (:mod:`bindercontact.fastlaw.corrected`) there:
 
 .. math:: e = |C_{law}/C_{reference} - 1|,
 
@@ -26,10 +26,10 @@ from importlib import resources
 import numpy as np
 import xarray as xr
 
-from bindercontact import corrected as co
-from bindercontact import interpolated as ip
-from bindercontact import table_validation as tv
+from bindercontact.fastlaw import corrected as co
+from bindercontact.fastlaw import interpolated as ip
 from bindercontact.replication import claims, reproducibility
+from bindercontact.replication import table_validation as tv
 from bindercontact.replication.stages.fastlaw.tables import ONE, design_points, point_variables
 
 LAWS = ("interpolated", "corrected")
@@ -55,7 +55,7 @@ def _problem_points(problem: str, boxes: dict, reference: dict) -> dict:
 def validation_dataset(normal: dict, tangential: dict) -> xr.Dataset:
     """Both laws of both problems at held-out points; ``normal``, ``tangential``: each
     ``{boxes: {name: {n, seed, box}}, reference: {...}}`` (the reference solver's
-    resolution, :func:`bindercontact.table_validation.reference_compliance`)."""
+    resolution, :func:`bindercontact.replication.table_validation.reference_compliance`)."""
     runs = {"normal": _problem_points("normal", **normal), "tangential": _problem_points("tangential", **tangential)}
 
     def joined(get):

@@ -1,7 +1,7 @@
 """The normal stage: the normal compliance of eq. (7) solved, and the claims judged from it.
 
 Scenes are set in units a = 1, E2 = 1 (so E1 = E1/E2 and compliances are in units of
-1/(a E2)); every solver call goes through :mod:`bindercontact.normal`. Modules:
+1/(a E2)); every solver call goes through :mod:`bindercontact.reduced.normal`. Modules:
 
 ``sweep``         the Fig. 4 scene: every method, the closed forms, the limits;
 ``convergence``   error of each method as its resolution grows;

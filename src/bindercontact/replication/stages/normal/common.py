@@ -12,7 +12,7 @@ import warnings
 import numpy as np
 
 from bindercontact import closed_form as cf
-from bindercontact import normal as nm
+from bindercontact.reduced import normal as nm
 
 ONE = {"units": "1"}
 C_UNITS = {"units": "1/(a E2)"}

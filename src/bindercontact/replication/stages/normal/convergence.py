@@ -7,7 +7,7 @@ import json
 import numpy as np
 import xarray as xr
 
-from bindercontact import normal as nm
+from bindercontact.reduced import normal as nm
 from bindercontact.replication.stages.normal.common import C_UNITS, ONE, reference_compliance
 from bindercontact.replication.sweeps import coords as _coords
 from bindercontact.replication.sweeps import ratio_grid

@@ -8,11 +8,11 @@ import numpy as np
 import xarray as xr
 
 from bindercontact import closed_form as cf
-from bindercontact import normal as nm
+from bindercontact.reduced import normal as nm
 from bindercontact.replication.stages.normal.common import C_UNITS, ONE, SECONDS, reference_compliance
 from bindercontact.replication.sweeps import coords as _coords
 from bindercontact.replication.sweeps import ratio_grid
-from bindercontact.timing import median_seconds
+from bindercontact.replication.timing import median_seconds
 
 
 def cost_dataset(ratio: float, d: float, h0_over_a: float, nu1: float, repeats: int, cold_repeats: int,

@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 import xarray as xr
 
-from bindercontact import normal as nm
+from bindercontact.reduced import normal as nm
 from bindercontact.replication.stages.normal.common import ONE
 from bindercontact.replication.sweeps import coords as _coords
 

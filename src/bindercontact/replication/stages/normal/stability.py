@@ -8,7 +8,7 @@ import numpy as np
 import xarray as xr
 from scipy.special import ellipe
 
-from bindercontact import normal as nm
+from bindercontact.reduced import normal as nm
 from bindercontact.replication.stages.normal.common import C_UNITS, ONE, quiet, reference_compliance
 from bindercontact.replication.sweeps import coords as _coords
 from bindercontact.replication.sweeps import ratio_grid

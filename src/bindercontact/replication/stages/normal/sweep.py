@@ -8,7 +8,7 @@ import numpy as np
 import xarray as xr
 
 from bindercontact import closed_form as cf
-from bindercontact import normal as nm
+from bindercontact.reduced import normal as nm
 from bindercontact.replication import reproducibility
 from bindercontact.replication.progress import Progress
 from bindercontact.replication.stages.normal.common import C_UNITS, H_SOURCES, ONE, pr_min_slope

@@ -2,7 +2,7 @@
 
 Scenes are set in units a = 1, G2 = 1 (so G1 = G1/G2 and compliances are in units of
 1/(a G2); tractions per unit force P_x are in units P_x/a^2). Every solve goes
-through :mod:`bindercontact.tangential`. Modules:
+through :mod:`bindercontact.reduced.tangential`. Modules:
 
 ``sweep``         the Fig. 4 scene: both models, the closed forms, the limits;
 ``coupling``      scalar against vector as a function of nu1;

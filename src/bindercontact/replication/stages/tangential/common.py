@@ -12,7 +12,7 @@ import warnings
 import numpy as np
 
 from bindercontact import closed_form as cf
-from bindercontact import tangential as T
+from bindercontact.reduced import tangential as T
 
 ONE = {"units": "1"}
 C_UNITS = {"units": "1/(a G2)"}
@@ -33,7 +33,7 @@ def quiet():
 
 
 def solve(ratio, nu1, h0, d, model, resolution, check=True) -> T.TangentialSolution:
-    """:func:`bindercontact.tangential.solve` at G1/G2 = ``ratio``, a = G2 = 1."""
+    """:func:`bindercontact.reduced.tangential.solve` at G1/G2 = ``ratio``, a = G2 = 1."""
     with quiet():
         return T.solve(float(ratio), float(nu1), 1.0, float(h0), float(d), model=model, check=check,
                        **resolution)

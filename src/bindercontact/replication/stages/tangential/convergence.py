@@ -8,7 +8,7 @@ from dataclasses import asdict
 import numpy as np
 import xarray as xr
 
-from bindercontact import tangential as T
+from bindercontact.reduced import tangential as T
 from bindercontact.replication import reproducibility
 from bindercontact.replication.stages.tangential.common import C_UNITS, MODELS, ONE, solve
 from bindercontact.replication.sweeps import coords as _coords

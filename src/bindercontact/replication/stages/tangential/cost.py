@@ -9,12 +9,12 @@ import time
 import numpy as np
 import xarray as xr
 
-from bindercontact import tangential as T
+from bindercontact.reduced import tangential as T
 from bindercontact.replication.stages.tangential.common import MODELS, ONE, SECONDS, solve
 from bindercontact.replication.stages.tangential.convergence import case_compliance, check_cases
 from bindercontact.replication.sweeps import coords as _coords
 from bindercontact.replication.sweeps import ratio_grid
-from bindercontact.timing import median_seconds
+from bindercontact.replication.timing import median_seconds
 
 
 def _clear_caches():

@@ -7,9 +7,9 @@ import xarray as xr
 
 from bindercontact import cerruti
 from bindercontact import closed_form as cf
-from bindercontact import tangential as T
 from bindercontact._checks import as_float_array, in_range, poisson_ratio, shape_parameter
 from bindercontact.quadrature import gauss_legendre
+from bindercontact.reduced import tangential as T
 from bindercontact.replication.stages.tangential.common import C_UNITS, F_UNITS, MODELS, ONE, solve
 from bindercontact.replication.sweeps import coords as _coords
 

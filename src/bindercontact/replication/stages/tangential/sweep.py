@@ -8,7 +8,7 @@ import numpy as np
 import xarray as xr
 
 from bindercontact import closed_form as cf
-from bindercontact import tangential as T
+from bindercontact.reduced import tangential as T
 from bindercontact.replication.progress import Progress
 from bindercontact.replication.stages.tangential.common import (
     C_UNITS,
