@@ -69,6 +69,7 @@ def test_sphere_gap_rows(tmp_path):
                                                                      "allowed: G2 > 0"]),
     (ROWS, ["--E1", "6e10"], ["E1 is both a column and the flag --E1"]),
     (ROWS, ["--R", "5e-3"], ["exactly one of d or R"]),
+    (ROWS, ["--rtol", "1.5"], ["--rtol=1.5 is out of range", "allowed: --rtol in (0, 1)"]),
     ([ROWS[0], ("6e10", "3e8", "2e-3", "1e-3", "0.5", "b2")], [],
      ["normal contact(s) need FEM", "first at row 2 (line 3)", "h0/a above 0.25: 1", "--allow-fem"]),
 ])

@@ -64,22 +64,22 @@ def test_bonded_punch_matches_mossakovskii_from_below(nu1):
 
 def test_bonded_over_frictionless_stiffness_ratio():
     nu = np.array([0.0, 0.2, 0.3, 0.4999999])
-    ratio = fem.frictionless_punch_compliance(1.0, nu) / fem.bonded_punch_compliance(1.0, nu)
+    ratio = fem.frictionless_punch_compliance(1.0, nu, a=1.0) / fem.bonded_punch_compliance(1.0, nu, a=1.0)
     assert ratio[0] == pytest.approx(np.log(3.0), rel=1e-15)
     assert np.allclose(ratio, (1 - nu) * np.log(3 - 4 * nu) / (1 - 2 * nu), rtol=1e-12)
     assert ratio[-1] == pytest.approx(1.0, abs=1e-6)
 
 
 def test_punch_converges_monotonically_in_the_grading():
-    exact = fem.frictionless_punch_compliance(1.0, 0.2)
-    err = [fem.punch_compliance(1.0, 0.2, grading=g) / exact - 1 for g in (0.5, 0.35, 0.25)]
+    exact = fem.frictionless_punch_compliance(1.0, 0.2, a=1.0)
+    err = [fem.punch_compliance(1.0, 0.2, grading=g, a=1.0) / exact - 1 for g in (0.5, 0.35, 0.25)]
     assert err[0] < err[1] < err[2] < 0
     assert err[0] / err[1] > 2 and err[1] / err[2] > 2  # ~ grading^4: a factor ~4 per step
 
 
 def test_error_estimate_bounds_the_true_error():
-    exact = fem.bonded_punch_compliance(1.0, 0.2)
-    C, err = fem.punch_compliance_with_error(1.0, 0.2, interface="bonded", grading=0.25)
+    exact = fem.bonded_punch_compliance(1.0, 0.2, a=1.0)
+    C, err = fem.punch_compliance_with_error(1.0, 0.2, interface="bonded", grading=0.25, a=1.0)
     assert abs(C - exact) <= err * C  # err is relative, |C - C_check|/|C|
     assert err < 1e-3
 
@@ -96,7 +96,7 @@ def test_rigid_particle_curved_binder_nu2_zero_tends_to_C1z():
     d = 0.5
     X = np.log1p(d) / d
     h0 = np.array([0.1, 0.05, 0.02])
-    C = fem.normal_compliance(np.inf, 0.2, 1.0, 0.0, h0, d)
+    C = fem.normal_compliance(np.inf, 0.2, 1.0, 0.0, h0, d, a=1.0)
     err = np.abs(C / (h0 / (np.pi * 2.0 * X)) - 1)
     assert err[0] > err[1] > err[2]
     assert err[2] < 1e-6
@@ -105,20 +105,20 @@ def test_rigid_particle_curved_binder_nu2_zero_tends_to_C1z():
 def test_stiff_binder_joint_is_the_bonded_punch():
     E1, nu1 = 1.0, 0.2
     G2 = 1e4 * E1
-    C = fem.normal_compliance(E1, nu1, G2, 0.3, 0.05, 0.0)
+    C = fem.normal_compliance(E1, nu1, G2, 0.3, 0.05, 0.0, a=1.0)
     binder = 0.05 / (np.pi * fem.constrained_modulus(G2, 0.3))
     assert binder < 1e-5 * C
-    assert C == pytest.approx(fem.bonded_punch_compliance(E1, nu1), rel=1e-4)
+    assert C == pytest.approx(fem.bonded_punch_compliance(E1, nu1, a=1.0), rel=1e-4)
 
 
 def test_truncation_radius_converges():
-    args = (3.0, 0.2, 1.0, 0.3, 0.25, 0.25)
+    args = (3.0, 0.2, 1.0, 0.3, 0.25, 0.25, 1.0)
     C30, C1000 = (fem.normal_compliance(*args, L=L) for L in (30.0, 1000.0))
     assert C30 == pytest.approx(C1000, rel=1e-4)
 
 
 def test_joint_solution_fields_and_force_balance():
-    sol = fem.solve(3.0, 0.2, 1.0, 0.3, 0.25, 0.25)
+    sol = fem.solve(3.0, 0.2, 1.0, 0.3, 0.25, 0.25, a=1.0)
     assert abs(sol.force_balance) < 1e-8
     base = sol.points[1] == 0.0
     axis = sol.points[0] == 0.0
@@ -129,7 +129,7 @@ def test_joint_solution_fields_and_force_balance():
 
 
 def test_rigid_particle_fields():
-    sol = fem.solve(np.inf, 0.2, 1.0, 0.3, 0.1, 0.0)
+    sol = fem.solve(np.inf, 0.2, 1.0, 0.3, 0.1, 0.0, a=1.0)
     top = sol.points[1] == 0.1  # gmsh places the nodes of the straight bond exactly
     assert np.all(sol.displacement[1, top] == -1.0) and np.all(sol.displacement[0, top] == 0.0)
     assert set(np.unique(sol.material)) == {"binder"}
@@ -144,9 +144,9 @@ def test_dimensional_scaling_is_exact():
 def test_vectorized_broadcast_matches_scalar_calls():
     h0 = np.array([[0.05], [0.1]])
     nu2 = np.array([0.0, 0.3])
-    C = fem.normal_compliance(np.inf, 0.2, 1.0, nu2, h0, 0.0, grading=0.35)
+    C = fem.normal_compliance(np.inf, 0.2, 1.0, nu2, h0, 0.0, grading=0.35, a=1.0)
     assert C.shape == (2, 2)
-    assert C[1, 1] == fem.normal_compliance(np.inf, 0.2, 1.0, 0.3, 0.1, 0.0, grading=0.35)
+    assert C[1, 1] == fem.normal_compliance(np.inf, 0.2, 1.0, 0.3, 0.1, 0.0, grading=0.35, a=1.0)
 
 
 def test_moduli_helpers():
@@ -172,7 +172,7 @@ def test_moduli_helpers():
     ],
 )
 def test_bad_inputs_name_the_parameter(kwargs, message):
-    args = dict(E1=1.0, nu1=0.2, G2=1.0, nu2=0.3, h0=0.1, d=0.0)
+    args = dict(E1=1.0, nu1=0.2, G2=1.0, nu2=0.3, h0=0.1, d=0.0, a=1.0)
     res = {k: kwargs.pop(k) for k in list(kwargs) if k not in args}
     args.update(kwargs)
     with pytest.raises(ValueError, match=message):
@@ -181,4 +181,4 @@ def test_bad_inputs_name_the_parameter(kwargs, message):
 
 def test_bad_punch_interface():
     with pytest.raises(ValueError, match="interface"):
-        fem.punch_compliance(1.0, 0.2, interface="glued")
+        fem.punch_compliance(1.0, 0.2, interface="glued", a=1.0)

@@ -44,7 +44,7 @@ def test_arc_load_carries_unit_force_and_the_couple_h_a_balances_it(d):
     exactly at s = h(a)/a to quadrature accuracy, and the moment about (0, h(a)) is -s."""
     h0 = 0.1
     system = ft._system(h0, d, resolution_from(grading=COARSE), True, True)
-    sol = ft.solve(1.0, 0.2, 1.0, 0.3, h0, d, grading=COARSE)
+    sol = ft.solve(1.0, 0.2, 1.0, 0.3, h0, d, grading=COARSE, a=1.0)
     assert sol.force == pytest.approx(1.0, abs=1e-8)
     assert sol.couple == pytest.approx(h0 * (1 + d), rel=1e-9)
     zs = system.mesh.z_surface
@@ -79,7 +79,7 @@ def test_bonded_disc_translation_tilt_and_coupling():
 # ------------------------------------------------------------ joint limits ----
 def test_rigid_particle_tends_to_simple_shear_c1x():
     """Binder alone: C/C1x - 1 vanishes linearly as h0/a -> 0 (the free edge's correction)."""
-    e = {h: ft.solve(np.inf, 0.2, 1.0, 0.3, h, 0.0, grading=COARSE).compliance
+    e = {h: ft.solve(np.inf, 0.2, 1.0, 0.3, h, 0.0, grading=COARSE, a=1.0).compliance
          / float(cf.binder_compliance_tangential(1.0, h, 0.0, a=1.0)) - 1 for h in (0.02, 0.04)}
     assert 0 < e[0.02] < e[0.04] < 0.02
     assert abs(2 * e[0.02] - e[0.04]) < 1e-3  # linear extrapolation to h0 = 0
@@ -87,7 +87,7 @@ def test_rigid_particle_tends_to_simple_shear_c1x():
 
 def test_rigid_particle_scales_with_the_inputs():
     C = ft.tangential_compliance(np.inf, 0.2, 3.0, 0.3, 0.08, 0.2, a=2.0, grading=COARSE)
-    C1 = ft.tangential_compliance(np.inf, 0.2, 1.0, 0.3, 0.04, 0.2, grading=COARSE)
+    C1 = ft.tangential_compliance(np.inf, 0.2, 1.0, 0.3, 0.04, 0.2, grading=COARSE, a=1.0)
     assert C == pytest.approx(C1 / 6.0, rel=1e-12)
 
 
@@ -96,13 +96,13 @@ def test_stiff_binder_is_a_free_to_tilt_bonded_disc_loaded_at_h():
     h, nu1 = 0.25, 0.2
     C = ft.solve_disc(nu1, "bonded", grading=COARSE)
     limit = C[0, 0] - 2 * h * C[0, 1] + h * h * C[1, 1]
-    joint = float(ft.tangential_compliance(1.0, nu1, 1e5, 0.3, h, 0.0, grading=COARSE))
+    joint = float(ft.tangential_compliance(1.0, nu1, 1e5, 0.3, h, 0.0, grading=COARSE, a=1.0))
     assert joint == pytest.approx(limit, rel=5e-5)
     assert limit / C[0, 0] - 1 > 0.15  # the tilt matters: 16 % over the disc at the interface
 
 
 def test_public_names_and_error_estimate():
-    C, err = fem.tangential_compliance_with_error(2.0, 0.2, 1.0, 0.3, [0.1, 0.2], 0.5, grading=COARSE)
+    C, err = fem.tangential_compliance_with_error(2.0, 0.2, 1.0, 0.3, [0.1, 0.2], 0.5, a=1.0, grading=COARSE)
     assert C.shape == err.shape == (2,)
     assert np.all(err < 2e-3) and np.all(err > 0)
 
@@ -112,7 +112,7 @@ def test_public_names_and_error_estimate():
 def test_mesh_and_truncation_convergence():
     """Observed: the change per grading / sqrt(2) falls 4.0, 2.9-fold (C from below); the
     truncation radius moves C by < 1e-6 relative from L = 30 a on (below the mesh's noise)."""
-    args = (1.0, 0.2, 1.0, 0.3, 0.1, 0.5)
+    args = (1.0, 0.2, 1.0, 0.3, 0.1, 0.5, 1.0)
     C = [float(ft.tangential_compliance(*args, grading=g)) for g in (0.35, 0.25, 0.18, 0.125)]
     d = np.abs(np.diff(C))
     assert np.all(np.diff(C) > 0)  # from below

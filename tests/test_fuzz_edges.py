@@ -300,7 +300,7 @@ def test_chooser_at_a_vanishing_d_serves_a_bound_that_holds():
 @pytest.mark.parametrize("E1", [1e6 * 2.4, 1e-9 * 2.4])
 def test_fem_serves_at_the_ends_of_its_supported_stiffness(E1):
     """G1/G2 = 1e6 and 1e-9 (E1 = 2.4 G1 at nu1 = 0.2) on the coarsest allowed mesh: served."""
-    C, est = fem.normal_compliance_with_error(E1, 0.2, 1.0, 0.3, 0.1, 0.0, grading=1.0)
+    C, est = fem.normal_compliance_with_error(E1, 0.2, 1.0, 0.3, 0.1, 0.0, grading=1.0, a=1.0)
     assert np.isfinite(C) and C > 0 and np.isfinite(est)
 
 

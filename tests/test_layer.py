@@ -36,8 +36,8 @@ def _punch(nu1, bonded, res):
 @pytest.mark.parametrize("nu1", [0.0, 0.2, 0.4])
 def test_halfspace_gives_the_frictionless_and_the_bonded_punch(nu1):
     res = layer._resolution({})
-    assert _punch(nu1, False, res) == pytest.approx(float(fem.frictionless_punch_compliance(1.0, nu1)), rel=2e-5)
-    assert _punch(nu1, True, res) == pytest.approx(float(fem.bonded_punch_compliance(1.0, nu1)), rel=2e-5)
+    assert _punch(nu1, False, res) == pytest.approx(float(fem.frictionless_punch_compliance(1.0, nu1, a=1.0)), rel=2e-5)
+    assert _punch(nu1, True, res) == pytest.approx(float(fem.bonded_punch_compliance(1.0, nu1, a=1.0)), rel=2e-5)
 
 
 # ------------------------------------------------------------ limits ----------
@@ -45,14 +45,14 @@ def test_halfspace_gives_the_frictionless_and_the_bonded_punch(nu1):
 @pytest.mark.parametrize("h0", [0.02, 0.25])
 def test_rigid_particle_with_nu2_zero_is_the_uniaxial_layer_exactly(modes, h0):
     # nu2 = 0, d = 0: u_z = -delta z/h, u_r = 0 is the exact solution and lies in the kinematics
-    C = layer.normal_compliance(np.inf, 0.2, 1.0, 0.0, h0, 0.0, modes=modes)
+    C = layer.normal_compliance(np.inf, 0.2, 1.0, 0.0, h0, 0.0, modes=modes, a=1.0)
     assert C == pytest.approx(float(cf.binder_compliance_normal(2.0, h0, 0.0, a=1.0)), rel=1e-10)
 
 
 @pytest.mark.parametrize("nu1", [0.0, 0.2, 0.4])
 def test_stiff_binder_gives_the_bonded_punch(nu1):
-    C = layer.normal_compliance(1.0, nu1, 1e7, 0.3, 0.01, 0.0)
-    assert C == pytest.approx(float(fem.bonded_punch_compliance(1.0, nu1)), rel=1e-5)
+    C = layer.normal_compliance(1.0, nu1, 1e7, 0.3, 0.01, 0.0, a=1.0)
+    assert C == pytest.approx(float(fem.bonded_punch_compliance(1.0, nu1, a=1.0)), rel=1e-5)
 
 
 def test_thin_binder_at_fixed_eps_tends_to_eq7():
@@ -61,17 +61,17 @@ def test_thin_binder_at_fixed_eps_tends_to_eq7():
     gaps = []
     for h0 in (1e-2, 1e-3, 1e-4):
         E1 = 0.3 * (1 - nu1**2) * M2 / (np.pi * h0)  # eps = 0.3
-        C7 = normal.compliance(E1, nu1, M2, h0, 0.0)
-        gaps.append(abs(layer.normal_compliance(E1, nu1, 1.0, nu2, h0, 0.0) / C7 - 1))
+        C7 = normal.compliance(E1, nu1, M2, h0, 0.0, a=1.0)
+        gaps.append(abs(layer.normal_compliance(E1, nu1, 1.0, nu2, h0, 0.0, a=1.0) / C7 - 1))
     assert gaps[2] < 5e-5 and gaps[0] / gaps[1] > 8 and gaps[1] / gaps[2] > 8  # vanishes like h0
 
 
 def test_units_scale_and_broadcast():
-    C1 = layer.normal_compliance(3.0, 0.2, 1.0, 0.3, 0.1, 0.5)
+    C1 = layer.normal_compliance(3.0, 0.2, 1.0, 0.3, 0.1, 0.5, a=1.0)
     C2 = layer.normal_compliance(3e9, 0.2, 1e9, 0.3, 0.1 * 2e-3, 0.5, a=2e-3)
     assert C2 * 2e-3 * 1e9 == pytest.approx(float(C1), rel=1e-10)
-    out = layer.normal_compliance([1.0, 3.0], 0.2, 1.0, [[0.1], [0.3]], 0.1, 0.0)
-    one = float(layer.normal_compliance(3.0, 0.2, 1.0, 0.1, 0.1, 0.0))
+    out = layer.normal_compliance([1.0, 3.0], 0.2, 1.0, [[0.1], [0.3]], 0.1, 0.0, a=1.0)
+    one = float(layer.normal_compliance(3.0, 0.2, 1.0, 0.1, 0.1, 0.0, a=1.0))
     assert out.shape == (2, 2) and out[0, 1] == pytest.approx(one)
 
 
@@ -80,16 +80,16 @@ def test_units_scale_and_broadcast():
 def test_default_resolution_is_converged(point):
     ratio, nu2, h0, d = point
     E1 = ratio * float(moduli.constrained_modulus(1.0, nu2))
-    C = layer.normal_compliance(E1, 0.2, 1.0, nu2, h0, d)
-    fine = layer.normal_compliance(E1, 0.2, 1.0, nu2, h0, d, levels=12, ratio=0.3, coarse=3, order=6, quad=10)
+    C = layer.normal_compliance(E1, 0.2, 1.0, nu2, h0, d, a=1.0)
+    fine = layer.normal_compliance(E1, 0.2, 1.0, nu2, h0, d, levels=12, ratio=0.3, coarse=3, order=6, quad=10, a=1.0)
     assert abs(C / fine - 1) < 3e-5
 
 
 def test_compliance_rises_with_modes_and_the_estimate_is_their_difference():
     E1 = float(moduli.constrained_modulus(1.0, 0.45))
-    C = [float(layer.normal_compliance(E1, 0.2, 1.0, 0.45, 0.2, 0.5, modes=m)) for m in (0, 1, 2, 4, 6)]
+    C = [float(layer.normal_compliance(E1, 0.2, 1.0, 0.45, 0.2, 0.5, modes=m, a=1.0)) for m in (0, 1, 2, 4, 6)]
     assert np.all(np.diff(C) > 0)
-    C4, est = layer.normal_compliance_with_error(E1, 0.2, 1.0, 0.45, 0.2, 0.5)
+    C4, est = layer.normal_compliance_with_error(E1, 0.2, 1.0, 0.45, 0.2, 0.5, a=1.0)
     assert float(C4) == C[3] and float(est) == pytest.approx(abs(C[3] - C[2]) / C[3])
 
 
@@ -101,27 +101,27 @@ def test_compliance_rises_with_modes_and_the_estimate_is_their_difference():
     ({"grading": 0.2}, "grading"),
 ])
 def test_bad_input_names_the_parameter(kwargs, word):
-    args = {"E1": 1.0, "nu1": 0.2, "G2": 1.0, "nu2": 0.3, "h0": 0.1, "d": 0.0} | kwargs
+    args = {"E1": 1.0, "nu1": 0.2, "G2": 1.0, "nu2": 0.3, "h0": 0.1, "d": 0.0, "a": 1.0} | kwargs
     with pytest.raises(ValueError, match=word):
         layer.normal_compliance(**args)
 
 
 def test_estimate_needs_two_modes():
     with pytest.raises(ValueError, match="modes"):
-        layer.normal_compliance_with_error(1.0, 0.2, 1.0, 0.3, 0.1, 0.0, modes=1)
+        layer.normal_compliance_with_error(1.0, 0.2, 1.0, 0.3, 0.1, 0.0, modes=1, a=1.0)
 
 
 # ------------------------------------------------------------ against FEM -----
 def test_rigid_particle_matches_fem_within_its_estimate():
-    C, est = layer.normal_compliance_with_error(np.inf, 0.2, 1.0, 0.45, 0.2, 0.0)
-    C_fem = fem.normal_compliance(np.inf, 0.2, 1.0, 0.45, 0.2, 0.0)
+    C, est = layer.normal_compliance_with_error(np.inf, 0.2, 1.0, 0.45, 0.2, 0.0, a=1.0)
+    C_fem = fem.normal_compliance(np.inf, 0.2, 1.0, 0.45, 0.2, 0.0, a=1.0)
     assert -float(est) <= C / C_fem - 1 < 0  # Ritz: stiffer than elasticity, by less than the estimate
 
 
 def test_joint_matches_fem_within_its_estimate():
     E1 = 10.0 * float(moduli.constrained_modulus(1.0, 0.45))
-    C, est = layer.normal_compliance_with_error(E1, 0.2, 1.0, 0.45, 0.25, 0.9)
-    C_fem, fem_err = fem.normal_compliance_with_error(E1, 0.2, 1.0, 0.45, 0.25, 0.9)
+    C, est = layer.normal_compliance_with_error(E1, 0.2, 1.0, 0.45, 0.25, 0.9, a=1.0)
+    C_fem, fem_err = fem.normal_compliance_with_error(E1, 0.2, 1.0, 0.45, 0.25, 0.9, a=1.0)
     assert abs(C / C_fem - 1) <= est + fem_err and abs(C / C_fem - 1) < 3e-3
 
 
@@ -131,8 +131,8 @@ def test_joint_matches_fem_within_its_estimate():
 def test_joint_matches_fem_over_the_box(point):
     ratio, nu2, h0, d, nu1 = point
     E1 = ratio * float(moduli.constrained_modulus(1.0, nu2))
-    C, est = layer.normal_compliance_with_error(E1, nu1, 1.0, nu2, h0, d)
-    C_fem, fem_err = fem.normal_compliance_with_error(E1, nu1, 1.0, nu2, h0, d)
+    C, est = layer.normal_compliance_with_error(E1, nu1, 1.0, nu2, h0, d, a=1.0)
+    C_fem, fem_err = fem.normal_compliance_with_error(E1, nu1, 1.0, nu2, h0, d, a=1.0)
     assert abs(C / C_fem - 1) <= est + fem_err and abs(C / C_fem - 1) < 3e-3
 
 

@@ -66,18 +66,18 @@ def test_stiff_binder_gives_the_free_to_tilt_disc_loaded_at_the_edge_height(nu1)
     h0 = 0.25
     C = disc_compliance(nu1)
     limit = C[0, 0] - 2.0 * h0 * C[0, 1] + h0**2 * C[1, 1]
-    assert layer_tangential.tangential_compliance(1.0, nu1, 1e7, 0.3, h0, 0.0) == pytest.approx(limit, rel=1e-5)
+    assert layer_tangential.tangential_compliance(1.0, nu1, 1e7, 0.3, h0, 0.0, a=1.0) == pytest.approx(limit, rel=1e-5)
 
 
 def test_rigid_particle_is_the_binder_alone_as_in_fem():
-    args = (np.inf, 0.2, 1.0, 0.3, 0.1, 0.0)
+    args = (np.inf, 0.2, 1.0, 0.3, 0.1, 0.0, 1.0)
     C = layer_tangential.tangential_compliance(*args)
     assert C == pytest.approx(float(fem.tangential_compliance(*args)), rel=3e-4)
     assert C > 0.1 / np.pi  # the free edge softens the simple-shear bed h0/(pi G2 a^2)
 
 
 # ------------------------------------------------------------ convergence -----
-@pytest.mark.parametrize("args", [(1.0, 0.2, 1.0, 0.45, 0.25, 0.5), (0.05, 0.3, 1.0, 0.2, 0.05, 0.0)])
+@pytest.mark.parametrize("args", [(1.0, 0.2, 1.0, 0.45, 0.25, 0.5, 1.0), (0.05, 0.3, 1.0, 0.2, 0.05, 0.0, 1.0)])
 def test_compliance_rises_with_modes_and_converges(args):
     C = [float(layer_tangential.tangential_compliance(*args, modes=m)) for m in (1, 2, 4, 6, 8)]
     assert np.all(np.diff(C) > 0)
@@ -89,7 +89,7 @@ def test_compliance_rises_with_modes_and_converges(args):
 
 @pytest.mark.parametrize("resolution", [{"levels": 10}, {"order": 5}, {"quad": 9}, {"coarse": 3}])
 def test_resolution_error_is_below_1e_5(resolution):
-    args = (1.0, 0.2, 1.0, 0.45, 0.25, 0.5)
+    args = (1.0, 0.2, 1.0, 0.45, 0.25, 0.5, 1.0)
     base = layer_tangential.tangential_compliance(*args)
     assert layer_tangential.tangential_compliance(*args, **resolution) == pytest.approx(base, rel=1e-5)
 
@@ -102,14 +102,14 @@ def test_units_scale_with_a_and_g2_and_inputs_broadcast():
 @pytest.mark.parametrize("bad", [0.0, -1.0, np.nan, "x"])
 def test_particle_modulus_is_checked(bad):
     with pytest.raises(ValueError, match="G1"):
-        layer_tangential.tangential_compliance(bad, 0.2, 1.0, 0.3, 0.1, 0.0)
+        layer_tangential.tangential_compliance(bad, 0.2, 1.0, 0.3, 0.1, 0.0, a=1.0)
 
 
 # ------------------------------------------------------------ FEM -------------
 @pytest.mark.slow
-@pytest.mark.parametrize("args", [(1.0, 0.2, 1.0, 0.3, 0.1, 0.5), (10.0, 0.3, 1.0, 0.45, 0.25, 0.0),
-                                  (0.01, 0.3, 1.0, 0.45, 0.25, 0.9), (100.0, 0.0, 1.0, 0.0, 0.25, 0.9),
-                                  (1.0, 0.2, 1.0, 0.45, 0.25, 0.9)])
+@pytest.mark.parametrize("args", [(1.0, 0.2, 1.0, 0.3, 0.1, 0.5, 1.0), (10.0, 0.3, 1.0, 0.45, 0.25, 0.0, 1.0),
+                                  (0.01, 0.3, 1.0, 0.45, 0.25, 0.9, 1.0), (100.0, 0.0, 1.0, 0.0, 0.25, 0.9, 1.0),
+                                  (1.0, 0.2, 1.0, 0.45, 0.25, 0.9, 1.0)])
 def test_within_its_band_and_0p3_percent_of_fem(args):
     C_fem, fem_err = fem.tangential_compliance_with_error(*args)
     C, est = layer_tangential.tangential_compliance_with_error(*args)

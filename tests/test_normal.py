@@ -117,8 +117,8 @@ CORNERS = [(r, d, h, nu) for r in (1e-4, 1e4) for d in (0.0, 0.9) for h in (0.01
 
 @pytest.mark.parametrize("ratio,d,h0,nu1", CORNERS + [(1.0, 0.45, 0.1, 0.25), (0.03, 0.2, 0.25, 0.2)])
 def test_accurate_meets_1e10_over_the_required_range(ratio, d, h0, nu1):
-    C, est, ok = nm.compliance_with_error(ratio, nu1, 1.0, h0, d)
-    eps = nm.binder_parameter(ratio, nu1, 1.0, h0)
+    C, est, ok = nm.compliance_with_error(ratio, nu1, 1.0, h0, d, a=1.0)
+    eps = nm.binder_parameter(ratio, nu1, 1.0, h0, a=1.0)
     C_ref = (1 - nu1**2) / (2 * np.pi**2 * ratio * ref_moment(eps, d))
     assert abs(C / C_ref - 1.0) < 1e-12
     assert est < 1e-10 and bool(ok)
@@ -190,7 +190,7 @@ def test_solution_satisfies_the_continuous_equation(eps, d):
 def test_paper_exact_kernel_converges_at_order_between_one_and_two():
     """Linear collocation is O(h^2) on smooth p; Gauss points only near the log singularity
     leave an O(h) consistency error: the observed order must lie between."""
-    eps, d = nm.binder_parameter(1.0, 0.2, 1.0, 0.25), 0.25
+    eps, d = nm.binder_parameter(1.0, 0.2, 1.0, 0.25, a=1.0), 0.25
     Q_ref = ref_moment(eps, d)
     err = [nm.load_moment(nm.paper_operator(N, 4, "exact"), eps, d) / Q_ref - 1.0 for N in (40, 80, 160)]
     orders = np.log2(np.abs(np.array(err[:-1]) / np.array(err[1:])))
@@ -199,7 +199,7 @@ def test_paper_exact_kernel_converges_at_order_between_one_and_two():
 
 def test_paper_scheme_converges_to_the_Ia_bias():
     """With I_a the scheme converges (self-convergence order ~1) to a value 2-5 % off."""
-    eps, d = nm.binder_parameter(1.0, 0.2, 1.0, 0.25), 0.25
+    eps, d = nm.binder_parameter(1.0, 0.2, 1.0, 0.25, a=1.0), 0.25
     Q = [nm.load_moment(nm.paper_operator(N, 4, "approx"), eps, d) for N in (40, 80, 160)]
     order = np.log2(abs(Q[0] - Q[1]) / abs(Q[1] - Q[2]))
     assert 0.7 < order < 2.0
@@ -208,7 +208,7 @@ def test_paper_scheme_converges_to_the_Ia_bias():
 
 
 def test_literal_pz_weights_are_first_order():
-    args = (1.0, 0.2, 1.0, 0.25, 0.25)
+    args = (1.0, 0.2, 1.0, 0.25, 0.25, 1.0)
     dev = [nm.compliance(*args, method="paper", N=N, M=4, pz_rule="literal")
            / nm.compliance(*args, method="paper", N=N, M=4) - 1.0 for N in (20, 80)]
     assert dev[0] < 0 and dev[1] < 0
@@ -216,7 +216,7 @@ def test_literal_pz_weights_are_first_order():
 
 
 def test_trapezoid_and_exact_pz_rules_agree_to_second_order():
-    args = (1.0, 0.2, 1.0, 0.25, 0.25)
+    args = (1.0, 0.2, 1.0, 0.25, 0.25, 1.0)
     dev = [abs(nm.compliance(*args, method="paper-exact-kernel", N=N, M=4, pz_rule="trapezoid")
                / nm.compliance(*args, method="paper-exact-kernel", N=N, M=4) - 1.0) for N in (20, 80)]
     assert 12.0 < dev[0] / dev[1] < 20.0
@@ -233,9 +233,9 @@ def test_appendix_a_matrix_switches():
 def test_compliance_broadcasts_and_matches_solve():
     ratios = np.logspace(-2, 2, 5)
     d = np.array([[0.0], [0.5]])
-    C = nm.compliance(ratios, 0.2, 1.0, 0.25, d)
+    C = nm.compliance(ratios, 0.2, 1.0, 0.25, d, a=1.0)
     assert C.shape == (2, 5)
-    sol = nm.solve(ratios[2], 0.2, 1.0, 0.25, 0.5)
+    sol = nm.solve(ratios[2], 0.2, 1.0, 0.25, 0.5, a=1.0)
     assert sol.C == pytest.approx(C[1, 2], rel=1e-15)
     assert sol.P_z == pytest.approx(1.0 / sol.C, rel=1e-15)
     assert sol.converged and sol.error_estimate < 1e-10
@@ -260,8 +260,8 @@ def test_pressure_integrates_to_the_resultant():
 @settings(max_examples=25, deadline=None)
 def test_scaling_and_bounds(ratio, d, h0, nu1, lam):
     """C(lam E1, lam E2) = C/lam; C(lam a, lam h0) = C/lam; the bounds (31), (39) hold."""
-    C = float(nm.compliance(ratio, nu1, 1.0, h0, d))
-    assert float(nm.compliance(lam * ratio, nu1, lam, h0, d)) == pytest.approx(C / lam, rel=1e-12)
+    C = float(nm.compliance(ratio, nu1, 1.0, h0, d, a=1.0))
+    assert float(nm.compliance(lam * ratio, nu1, lam, h0, d, a=1.0)) == pytest.approx(C / lam, rel=1e-12)
     assert float(nm.compliance(ratio, nu1, 1.0, lam * h0, d, a=lam)) == pytest.approx(C / lam, rel=1e-12)
     assert cf.normal_compliance(ratio, nu1, 1.0, h0, d, estimate="lower", a=1.0) <= C
     assert C <= cf.normal_compliance(ratio, nu1, 1.0, h0, d, estimate="upper", a=1.0)
@@ -271,19 +271,19 @@ def test_operator_is_assembled_once_per_resolution():
     op = nm.operator("accurate", levels=5, order=6)
     assert nm.operator("accurate", levels=5.0, order=6) is op
     info = nm.accurate_operator.cache_info()
-    nm.compliance(np.logspace(-1, 1, 4), 0.2, 1.0, 0.25, 0.3, levels=5, order=6, rtol=1e-6)
+    nm.compliance(np.logspace(-1, 1, 4), 0.2, 1.0, 0.25, 0.3, levels=5, order=6, rtol=1e-6, a=1.0)
     assert nm.accurate_operator.cache_info().misses <= info.misses + 1  # only the check resolution
 
 
 def test_tolerance_warning_and_strict():
     with pytest.warns(nm.ToleranceWarning, match="exceeds rtol"):
-        C, est, ok = nm.compliance_with_error(1.0, 0.2, 1.0, 0.25, 0.25, levels=3, order=3)
+        C, est, ok = nm.compliance_with_error(1.0, 0.2, 1.0, 0.25, 0.25, levels=3, order=3, a=1.0)
     assert est > 1e-10 and not ok
     with pytest.raises(nm.ToleranceError):
-        nm.compliance(1.0, 0.2, 1.0, 0.25, 0.25, levels=3, order=3, strict=True)
+        nm.compliance(1.0, 0.2, 1.0, 0.25, 0.25, levels=3, order=3, strict=True, a=1.0)
     with warnings.catch_warnings():
         warnings.simplefilter("error")
-        sol = nm.solve(1.0, 0.2, 1.0, 0.25, 0.25, levels=3, order=3, rtol=1e-3)
+        sol = nm.solve(1.0, 0.2, 1.0, 0.25, 0.25, levels=3, order=3, rtol=1e-3, a=1.0)
     assert sol.converged
     assert issubclass(nm.ToleranceWarning, UserWarning)
 
@@ -291,7 +291,7 @@ def test_tolerance_warning_and_strict():
 def test_paper_methods_report_self_convergence_without_warning():
     with warnings.catch_warnings():
         warnings.simplefilter("error")
-        sol = nm.solve(1.0, 0.2, 1.0, 0.25, 0.25, method="paper", N=20, M=2)
+        sol = nm.solve(1.0, 0.2, 1.0, 0.25, 0.25, method="paper", N=20, M=2, a=1.0)
     assert not sol.converged and 1e-5 < sol.error_estimate < 1e-1
     assert sol.r[0] == 0.0 and sol.r[-1] == 1.0 and sol.p.size == 21
 
@@ -317,14 +317,14 @@ def test_paper_methods_report_self_convergence_without_warning():
     ],
 )
 def test_bad_input_names_the_parameter(kwargs, match):
-    args = dict(E1=1.0, nu1=0.2, E2=1.0, h0=0.25, d=0.3) | kwargs
+    args = dict(E1=1.0, nu1=0.2, E2=1.0, h0=0.25, d=0.3, a=1.0) | kwargs
     with pytest.raises(ValueError, match=match):
         nm.compliance(**args)
 
 
 def test_solve_rejects_arrays():
     with pytest.raises(ValueError, match="scalars"):
-        nm.solve([1.0, 2.0], 0.2, 1.0, 0.25, 0.3)
+        nm.solve([1.0, 2.0], 0.2, 1.0, 0.25, 0.3, a=1.0)
 
 
 def test_interpolate_reproduces_nodal_values():

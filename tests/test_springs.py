@@ -140,6 +140,12 @@ def test_rtol_with_the_sphere_gap_is_refused():
         bond_springs(E1, NU1, G2=1e8, nu2=0.4, a=1e-3, h0=0.0, R=5e-3)
 
 
+@pytest.mark.parametrize("rtol", [0.0, 1.0, 1.5, -0.01, True, "0.01"])
+def test_rtol_is_a_tolerance_in_0_1_as_the_chooser_takes_it(rtol):
+    with pytest.raises(ValueError, match=r"rtol=.* \(allowed: (rtol in \(0, 1\)|a real number in \(0, 1\))\)"):
+        bond_springs(E1, NU1, G2=5e8, nu2=0.4, a=4e-3, h0=4e-4, d=0.5, rtol=rtol)
+
+
 def test_layer_model_is_continuous_at_d_zero():
     """At the box's corner the property test above found (h0/a = 0.25, nu2 = 0.4375), where the
     tabulated bound sends the contact to the layer model: C(d) tends to C(0) as d -> 0 (the lens

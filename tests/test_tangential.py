@@ -155,13 +155,13 @@ def test_nu_zero_matches_an_independent_axisymmetric_solve(kappa, d):
     """nu1 = 0: both models reduce to a Boussinesq-type problem with 1/(2 pi G1)."""
     ref = _axisymmetric_compliance(kappa, d)
     for model in MODELS:
-        G1C = kappa * T.compliance(kappa, 0.0, 1.0, 1.0, d, model=model)  # G1 = kappa, a = h0 = G2 = 1
+        G1C = kappa * T.compliance(kappa, 0.0, 1.0, 1.0, d, model=model, a=1.0)  # G1 = kappa, a = h0 = G2 = 1
         assert G1C == pytest.approx(ref, rel=1e-10)
 
 
 def test_models_coincide_at_nu_zero():
-    v = T.solve(0.3, 0.0, 1.0, 0.25, 0.5, model="vector")
-    s = T.solve(0.3, 0.0, 1.0, 0.25, 0.5, model="scalar")
+    v = T.solve(0.3, 0.0, 1.0, 0.25, 0.5, model="vector", a=1.0)
+    s = T.solve(0.3, 0.0, 1.0, 0.25, 0.5, model="scalar", a=1.0)
     assert v.compliance == pytest.approx(s.compliance, rel=1e-14)
     assert np.abs(v.traction[1]).max() == 0.0
     assert np.abs(s.traction[1:]).max() == 0.0
@@ -176,7 +176,7 @@ def test_rigid_binder_limit_is_mindlin(model):
     r = np.array([0.0, 0.5, 0.9])
     dev_C, dev_q = [], []
     for ratio in ratios:
-        sol = T.solve(ratio, nu, 1.0, h0, d, model=model)
+        sol = T.solve(ratio, nu, 1.0, h0, d, model=model, a=1.0)
         dev_C.append(sol.compliance / ((2 - nu) / (8 * ratio)) - 1)
         q2 = 1 / (2 * np.pi * np.sqrt(1 - r**2))
         dev_q.append(np.abs(sol.modal_traction(r)[0] / q2 - 1).max())
@@ -196,7 +196,7 @@ def test_rigid_particle_limit(model):
     q1 = h0 / (np.pi * h0 * (1 + d * r**2) * cf.X(d))
     devs = []
     for ratio in (1e3, 1e4, 1e5):
-        sol = T.solve(ratio, nu, 1.0, h0, d, model=model)
+        sol = T.solve(ratio, nu, 1.0, h0, d, model=model, a=1.0)
         modes = sol.modal_traction(r)
         devs.append((sol.compliance / C1 - 1, np.abs(modes[0] / q1 - 1).max(), np.abs(modes[1:]).max() / q1.max()))
     devs = np.array(devs)
@@ -208,7 +208,7 @@ def test_rigid_particle_limit(model):
 # ---------------------------------------------------------- convergence ------
 def test_hardest_target_point_converges_and_the_estimate_is_honest():
     """kappa = 1e-5 (G1/G2 = 1e-3, h0 = 0.01 a), d = 0.9, nu1 = 0.45: both models."""
-    args = (1e-3, 0.45, 1.0, 0.01, 0.9)
+    args = (1e-3, 0.45, 1.0, 0.01, 0.9, 1.0)
     ref = {}
     for model in MODELS:
         ref[model] = T.solve(*args, model=model, check=False, levels=26, order=14, modes=6).compliance
@@ -223,12 +223,12 @@ def test_hardest_target_point_converges_and_the_estimate_is_honest():
 
 def test_scalar_modes_converge_geometrically():
     """The scalar problem couples cos(2n theta) to n +- 1 without end; truncation converges fast."""
-    Cs = np.array([T.solve(1.0, 0.49, 1.0, 0.25, 0.5, model="scalar", check=False, modes=n).compliance
+    Cs = np.array([T.solve(1.0, 0.49, 1.0, 0.25, 0.5, model="scalar", check=False, modes=n, a=1.0).compliance
                    for n in range(1, 6)])
     steps = np.abs(np.diff(Cs))
     assert steps[1] < 1e-3 * steps[0] and steps[2] < 1e-3 * steps[1]
     assert steps[3] < 1e-15 * Cs[-1]  # converged to rounding with 4 modes
-    sol = T.solve(1.0, 0.49, 1.0, 0.25, 0.5, model="scalar", modes=5)
+    sol = T.solve(1.0, 0.49, 1.0, 0.25, 0.5, model="scalar", modes=5, a=1.0)
     amp = np.abs(sol.traction).max(axis=1)
     assert (amp[1:] < 0.1 * amp[:-1]).all()
 
@@ -236,11 +236,11 @@ def test_scalar_modes_converge_geometrically():
 # ------------------------------------------------------------- interface -----
 def test_tolerance_warning_and_unchecked_solve():
     with pytest.warns(T.ToleranceWarning, match="error estimate"):
-        sol = T.solve(1e-3, 0.3, 1.0, 0.01, 0.5, levels=4, order=5, tol=1e-12)
+        sol = T.solve(1e-3, 0.3, 1.0, 0.01, 0.5, levels=4, order=5, tol=1e-12, a=1.0)
     assert sol.diagnostics.converged is False and sol.diagnostics.error_estimate > 1e-12
     with warnings.catch_warnings():
         warnings.simplefilter("error")
-        sol = T.solve(1e-3, 0.3, 1.0, 0.01, 0.5, levels=4, order=5, check=False)
+        sol = T.solve(1e-3, 0.3, 1.0, 0.01, 0.5, levels=4, order=5, check=False, a=1.0)
     assert sol.diagnostics.converged is None and np.isnan(sol.diagnostics.error_estimate)
     assert sol.diagnostics.condition_number > 1
 
@@ -252,30 +252,30 @@ def test_tolerance_warning_and_unchecked_solve():
     ({"modes": 0}, "modes"), ({"tol": 0.0}, "tol"), ({"panels": 3}, "panels"),
 ])
 def test_bad_input_names_the_parameter(kwargs, name):
-    args = {"G1": 1.0, "nu1": 0.2, "G2": 1.0, "h0": 0.25, "d": 0.5, **kwargs}
+    args = {"G1": 1.0, "nu1": 0.2, "G2": 1.0, "h0": 0.25, "d": 0.5, "a": 1.0, **kwargs}
     with pytest.raises(ValueError, match=name):
         T.compliance(**args)
 
 
 def test_solve_takes_scalars_and_compliance_broadcasts():
     with pytest.raises(ValueError, match="scalar"):
-        T.solve([1.0, 2.0], 0.2, 1.0, 0.25, 0.5)
-    C = T.compliance(np.array([0.1, 1.0, 10.0])[:, None], 0.2, 1.0, 0.25, np.array([0.0, 0.5]))
+        T.solve([1.0, 2.0], 0.2, 1.0, 0.25, 0.5, a=1.0)
+    C = T.compliance(np.array([0.1, 1.0, 10.0])[:, None], 0.2, 1.0, 0.25, np.array([0.0, 0.5]), a=1.0)
     assert C.shape == (3, 2)
-    assert C[1, 1] == pytest.approx(float(T.compliance(1.0, 0.2, 1.0, 0.25, 0.5)), rel=1e-15)
+    assert C[1, 1] == pytest.approx(float(T.compliance(1.0, 0.2, 1.0, 0.25, 0.5, a=1.0)), rel=1e-15)
 
 
 def test_dimensional_scaling_is_exact():
     """C(lambda a, lambda h0) = C/lambda and C(mu G1, mu G2) = C/mu: one dimensionless kappa."""
-    C = float(T.compliance(2.0, 0.3, 1.0, 0.25, 0.5))
+    C = float(T.compliance(2.0, 0.3, 1.0, 0.25, 0.5, a=1.0))
     assert float(T.compliance(2.0, 0.3, 1.0, 0.75, 0.5, a=3.0)) == pytest.approx(C / 3, rel=1e-14)
-    assert float(T.compliance(8.0, 0.3, 4.0, 0.25, 0.5)) == pytest.approx(C / 4, rel=1e-14)
+    assert float(T.compliance(8.0, 0.3, 4.0, 0.25, 0.5, a=1.0)) == pytest.approx(C / 4, rel=1e-14)
 
 
 def test_traction_field_carries_the_force():
     """∫∫ q_x dA = 1 and ∫∫ q_y dA = 0 per unit P_x; vector traction q_x + i q_y = S + D e^{2 i theta}."""
     for model in MODELS:
-        sol = T.solve(1.0, 0.4, 1.0, 0.25, 0.5, model=model)
+        sol = T.solve(1.0, 0.4, 1.0, 0.25, 0.5, model=model, a=1.0)
         theta = 2 * np.pi * np.arange(16) / 16
         qx, qy = sol.traction_xy(sol.r[:, None], theta[None, :])
         fx = np.sum(sol.weights * sol.r * qx.mean(axis=1)) * 2 * np.pi
@@ -293,8 +293,8 @@ def test_target_range_accuracy():
     for model in MODELS:
         for R, h0, d, nu in itertools.product([1e-3, 1e-2, 1e-1, 1, 10, 1e2, 1e3], [0.01, 0.1, 0.25, 1.0],
                                               [0.0, 0.5, 0.9], [0.0, 0.25, 0.49]):
-            ref = T.solve(R, nu, 1.0, h0, d, model=model, check=False, levels=26, order=14, modes=6).compliance
-            sol = T.solve(R, nu, 1.0, h0, d, model=model)
+            ref = T.solve(R, nu, 1.0, h0, d, model=model, check=False, levels=26, order=14, modes=6, a=1.0).compliance
+            sol = T.solve(R, nu, 1.0, h0, d, model=model, a=1.0)
             err = abs(sol.compliance / ref - 1)
             assert err < 1e-10 and sol.diagnostics.converged
             assert err <= max(sol.diagnostics.error_estimate, 1e-14)

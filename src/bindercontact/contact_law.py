@@ -244,7 +244,7 @@ def interface_shear_indication(nu1, C1z, C2z) -> InterfaceShear:
     Poisson ratio nu1 and the closed-form parts C1z (20), C2z (24) (length/force)."""
     from bindercontact.fem import normal as fem
 
-    ratio = float(fem.frictionless_punch_compliance(1.0, nu1) / fem.bonded_punch_compliance(1.0, nu1))
+    ratio = float(fem.frictionless_punch_compliance(1.0, nu1, a=1.0) / fem.bonded_punch_compliance(1.0, nu1, a=1.0))
     return InterfaceShear(bonded_over_frictionless=ratio, particle_part_change=-(1.0 - 1.0 / ratio) * C2z / (C1z + C2z))
 
 

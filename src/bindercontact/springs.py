@@ -52,7 +52,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from bindercontact import chooser, moduli
-from bindercontact._checks import as_float_array, broadcast, poisson_ratio, positive
+from bindercontact._checks import as_float_array, broadcast, poisson_ratio, positive, tolerance
 from bindercontact.errors import FEMRequired, ToleranceWarning
 from bindercontact.reduced import spheres
 
@@ -159,7 +159,7 @@ def bond_springs(E1, nu1, *, G2, nu2, a, h0, d=None, R=None, rtol=0.01, allow_fe
                                                                                       *shape.items())})
     G1, M2 = moduli.shear_modulus(E1, nu1), moduli.constrained_modulus(G2, nu2)
     if d is not None:
-        rtol = None if rtol is None else float(positive("rtol", rtol))
+        rtol = None if rtol is None else tolerance("rtol", rtol)
         return _profile_springs(E1, nu1, G1, G2, M2, nu2, a, h0, d, rtol, allow_fem)
     if rtol is not None:
         raise ValueError(f"rtol={rtol!r} is not allowed with R= (allowed: rtol=None): the sphere-gap model's error "

@@ -40,7 +40,7 @@ def test_sweep_dataset_is_self_describing_and_consistent(sweep):
     np.testing.assert_array_equal(sweep.rel_dev.sel(scheme="accurate"), 0.0)
     np.testing.assert_allclose(sweep.C_ref, 1.0 / sweep.ratio + 1.0, rtol=1e-15)
     np.testing.assert_allclose(sweep.C_best, sweep.C1z + sweep.C2z, rtol=1e-15)
-    C = nm.compliance(sweep.ratio.values[None, :], 0.2, 1.0, 0.25, sweep.d.values[:, None])
+    C = nm.compliance(sweep.ratio.values[None, :], 0.2, 1.0, 0.25, sweep.d.values[:, None], a=1.0)
     np.testing.assert_allclose(sweep.C.sel(scheme="accurate"), C, rtol=1e-13)
     assert bool(sweep.converged.all()) and float(sweep.error_estimate.max()) < 1e-10
     up = cf.normal_compliance(1.0, 0.2, 1.0, 0.25, 0.5, estimate="upper", H_source="paper", a=1.0)
@@ -96,7 +96,7 @@ def test_errata_dataset_and_claims(tmp_path):
     io.check_metadata(ds)
     _no_timings(ds)
     assert (abs(ds.rel_change) > 1e-3).all() and (ds.rel_change_pz < 0).all()
-    base = float(nm.compliance(1.0, 0.2, 1.0, 0.25, 0.25, method="paper", N=10, M=2))
+    base = float(nm.compliance(1.0, 0.2, 1.0, 0.25, 0.25, method="paper", N=10, M=2, a=1.0))
     assert float(ds.C_intended.sel(variant="no-rho")) == pytest.approx(base, rel=1e-13)
     path = io.write_dataset(ds, tmp_path / "errata.nc", config={"test": 1})
     records = claims.merge("normal", sn.judge_errata_claims(io.read_dataset(path), path), "errata")

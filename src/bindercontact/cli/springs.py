@@ -14,12 +14,14 @@ written. Errors name the row (1 = the first bond) and its line in the file.
 
 from __future__ import annotations
 
+import argparse
 import csv
 import re
 from pathlib import Path
 
 import numpy as np
 
+from bindercontact._checks import tolerance
 from bindercontact._files import atomic_write
 from bindercontact.errors import FEMRequired
 from bindercontact.springs import bond_springs
@@ -49,7 +51,13 @@ def add_parser(sub, real) -> None:
 
 
 def _rtol(text: str):
-    return None if text.strip().lower() == "none" else float(text)
+    """'none' or a relative tolerance in (0, 1), as the chooser takes it."""
+    if text.strip().lower() == "none":
+        return None
+    try:
+        return tolerance("--rtol", float(text))
+    except ValueError as exc:
+        raise argparse.ArgumentTypeError(str(exc)) from None
 
 
 def _read(path: Path) -> tuple[list[str], list[list[str]]]:

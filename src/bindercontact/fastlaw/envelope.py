@@ -93,10 +93,10 @@ def reduced_and_layer(problem: str, h0, nu2, ratio, d, nu1):
         M2 = moduli.constrained_modulus(1.0, nu2)
         E1 = ratio * M2
         C_red = interpolated.normal_compliance(E1, nu1, M2, h0, d, a=1.0)
-        C, est = layer.normal_compliance_with_error(E1, nu1, 1.0, nu2, h0, d)
+        C, est = layer.normal_compliance_with_error(E1, nu1, 1.0, nu2, h0, d, a=1.0)
     elif problem == "tangential":
         C_red = interpolated.tangential_compliance(ratio, nu1, 1.0, h0, d, a=1.0)
-        C, est = layer_tangential.tangential_compliance_with_error(ratio, nu1, 1.0, nu2, h0, d)
+        C, est = layer_tangential.tangential_compliance_with_error(ratio, nu1, 1.0, nu2, h0, d, a=1.0)
     else:
         raise ValueError(f"problem={problem!r} is not one of {PROBLEMS}")
     return np.asarray(C_red), np.asarray(C), np.asarray(est)

@@ -109,7 +109,7 @@ INTERFACES = ("frictionless", "bonded")
 
 
 # ------------------------------------------------------ exact references ------
-def frictionless_punch_compliance(E1, nu1, a=1.0) -> np.ndarray:
+def frictionless_punch_compliance(E1, nu1, a) -> np.ndarray:
     """delta/P = (1 - nu1^2)/(2 a E1) of a flat rigid punch on a half-space, no friction.
 
     E1 is the half-space's Young's modulus (Boussinesq); eq. (24) of the paper.
@@ -118,7 +118,7 @@ def frictionless_punch_compliance(E1, nu1, a=1.0) -> np.ndarray:
     return (1.0 - nu1**2) / (2.0 * a * E1)
 
 
-def bonded_punch_compliance(E1, nu1, a=1.0) -> np.ndarray:
+def bonded_punch_compliance(E1, nu1, a) -> np.ndarray:
     """delta/P of a flat rigid punch bonded to a half-space (Mossakovskii).
 
     P = 8 G1 a delta ln(kappa)/(kappa - 1), kappa = 3 - 4 nu1, G1 = E1/(2(1 + nu1)).
@@ -319,7 +319,7 @@ def _one(name: str, x: np.ndarray) -> float:
     return float(np.reshape(x, ()))
 
 
-def solve(E1, nu1, G2, nu2, h0, d, a=1.0, **resolution) -> FEMSolution:
+def solve(E1, nu1, G2, nu2, h0, d, a, **resolution) -> FEMSolution:
     """Solve one joint by FEM; see the module docstring for the model.
 
     E1: particle Young's modulus (``np.inf``: rigid particle); nu1: its Poisson ratio;
@@ -349,7 +349,7 @@ def solve(E1, nu1, G2, nu2, h0, d, a=1.0, **resolution) -> FEMSolution:
     return replace(sol, compliance=C, modulus_unit=G2)
 
 
-def solve_punch(E1, nu1, a=1.0, interface="frictionless", **resolution) -> FEMSolution:
+def solve_punch(E1, nu1, a, interface="frictionless", **resolution) -> FEMSolution:
     """FEM of a flat rigid punch of radius a on the particle alone (no binder).
 
     ``interface``: ``"frictionless"`` (no shear under the punch; exact compliance
@@ -367,7 +367,7 @@ def solve_punch(E1, nu1, a=1.0, interface="frictionless", **resolution) -> FEMSo
 
 
 # ---------------------------------------------------------- public results ----
-def normal_compliance(E1, nu1, G2, nu2, h0, d, a=1.0, **resolution) -> np.ndarray:
+def normal_compliance(E1, nu1, G2, nu2, h0, d, a, **resolution) -> np.ndarray:
     """Normal compliance C = delta/P of the joint by FEM (paper's convention, delta to z = 0).
 
     Arguments broadcast against each other (one FEM solve per element). E1: particle
@@ -386,7 +386,7 @@ def normal_compliance(E1, nu1, G2, nu2, h0, d, a=1.0, **resolution) -> np.ndarra
     return out.reshape(arrays[0].shape)
 
 
-def normal_compliance_with_error(E1, nu1, G2, nu2, h0, d, a=1.0, **resolution):
+def normal_compliance_with_error(E1, nu1, G2, nu2, h0, d, a, **resolution):
     """(C, error_estimate): C at the given resolution and the relative estimate |C - C_check|/|C|.
 
     C_check is the compliance on the coarser mesh of grading * sqrt(2) (the
@@ -404,7 +404,7 @@ def normal_compliance_with_error(E1, nu1, G2, nu2, h0, d, a=1.0, **resolution):
     return C, np.abs(C - C_coarse) / np.abs(C)
 
 
-def punch_compliance(E1, nu1, a=1.0, interface="frictionless", **resolution) -> np.ndarray:
+def punch_compliance(E1, nu1, a, interface="frictionless", **resolution) -> np.ndarray:
     """delta/P of a flat rigid punch on the particle by FEM (broadcasts E1, nu1, a)."""
     E1, nu1, a = broadcast(E1=as_float_array("E1", E1), nu1=as_float_array("nu1", nu1), a=as_float_array("a", a))
     res = resolution_from(**resolution)
@@ -415,7 +415,7 @@ def punch_compliance(E1, nu1, a=1.0, interface="frictionless", **resolution) -> 
     return out.reshape(E1.shape)
 
 
-def punch_compliance_with_error(E1, nu1, a=1.0, interface="frictionless", **resolution):
+def punch_compliance_with_error(E1, nu1, a, interface="frictionless", **resolution):
     """(C, error_estimate) for the rigid punch: the relative |C - C_check|/|C| of
     :func:`normal_compliance_with_error`."""
     res = resolution_from(**resolution)

@@ -302,7 +302,7 @@ def _solve_balanced(system, K, fixed, nu1, z0):
     return u, f, TF, s, work_far
 
 
-def solve(G1, nu1, G2, nu2, h0, d, a=1.0, **resolution) -> TangentialFEMSolution:
+def solve(G1, nu1, G2, nu2, h0, d, a, **resolution) -> TangentialFEMSolution:
     """Tangential FEM of one joint (scalars): G1, nu1 the particle's shear modulus (``np.inf``:
     rigid particle) and Poisson ratio, G2, nu2 the binder's, h0, d, a as eq. (1)."""
     require_packages()
@@ -379,7 +379,7 @@ def solve_disc(nu, interface="bonded", **resolution) -> np.ndarray:
 
 
 # ---------------------------------------------------------- public results ----
-def tangential_compliance(G1, nu1, G2, nu2, h0, d, a=1.0, **resolution) -> np.ndarray:
+def tangential_compliance(G1, nu1, G2, nu2, h0, d, a, **resolution) -> np.ndarray:
     """Tangential compliance C = delta_x/T of the joint by mode-1 FEM (delta_x of one particle's
     far field relative to the mid-plane; centre-to-centre spring 1/(2C)).
 
@@ -402,7 +402,7 @@ def tangential_compliance(G1, nu1, G2, nu2, h0, d, a=1.0, **resolution) -> np.nd
     return out.reshape(arrays[0].shape)
 
 
-def tangential_compliance_with_error(G1, nu1, G2, nu2, h0, d, a=1.0, **resolution):
+def tangential_compliance_with_error(G1, nu1, G2, nu2, h0, d, a, **resolution):
     """(C, relative error estimate |C - C_coarse|/|C|), C_coarse at grading * sqrt(2): the
     convention of :func:`bindercontact.fem.normal.normal_compliance_with_error`."""
     res = resolution_from(**resolution)

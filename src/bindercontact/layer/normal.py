@@ -223,7 +223,7 @@ def pointwise_compliance(dimensionless, arrays, modes, lens_modes, res, modulus:
     return representable_result(out, names, flat).reshape(arrays[0].shape)
 
 
-def normal_compliance(E1, nu1, G2, nu2, h0, d, a=1.0, modes=DEFAULT_MODES, lens_modes=DEFAULT_LENS_MODES,
+def normal_compliance(E1, nu1, G2, nu2, h0, d, a, modes=DEFAULT_MODES, lens_modes=DEFAULT_LENS_MODES,
                       **resolution) -> np.ndarray:
     """Normal compliance C = delta/P of the joint, binder's edge included (module docstring).
 
@@ -239,7 +239,7 @@ def normal_compliance(E1, nu1, G2, nu2, h0, d, a=1.0, modes=DEFAULT_MODES, lens_
                                 _resolution(resolution))
 
 
-def normal_compliance_with_error(E1, nu1, G2, nu2, h0, d, a=1.0, modes=DEFAULT_MODES,
+def normal_compliance_with_error(E1, nu1, G2, nu2, h0, d, a, modes=DEFAULT_MODES,
                                  lens_modes=DEFAULT_LENS_MODES, **resolution):
     """(C, error_estimate): C of :func:`normal_compliance` at ``modes`` (>= 2) and
     ``|C - C_check|/C`` with C_check at ``modes - 2``.

@@ -159,7 +159,7 @@ def _inputs(G1, nu1, G2, nu2, h0, d, a):
                      a=positive("a", a))
 
 
-def tangential_compliance(G1, nu1, G2, nu2, h0, d, a=1.0, modes=DEFAULT_MODES, lens_modes=DEFAULT_LENS_MODES,
+def tangential_compliance(G1, nu1, G2, nu2, h0, d, a, modes=DEFAULT_MODES, lens_modes=DEFAULT_LENS_MODES,
                           **resolution) -> np.ndarray:
     """Tangential compliance C = delta_x/T of the joint, binder's edge and particle's tilt
     included (module docstring).
@@ -176,7 +176,7 @@ def tangential_compliance(G1, nu1, G2, nu2, h0, d, a=1.0, modes=DEFAULT_MODES, l
                                 _resolution(resolution), modulus="G1")
 
 
-def tangential_compliance_with_error(G1, nu1, G2, nu2, h0, d, a=1.0, modes=DEFAULT_MODES,
+def tangential_compliance_with_error(G1, nu1, G2, nu2, h0, d, a, modes=DEFAULT_MODES,
                                      lens_modes=DEFAULT_LENS_MODES, **resolution):
     """(C, error_estimate): C of :func:`tangential_compliance` at ``modes`` (>= 2) and
     ``|C - C_check|/C`` with C_check at ``modes - 2``. Dimensionless estimate."""

@@ -113,7 +113,7 @@ PAPER_DEFAULT = {"N": 40, "M": 4, "pz_rule": "exact"}
 
 
 # ---------------------------------------------------------------- inputs -------
-def binder_parameter(E1, nu1, E2, h0, a=1.0) -> np.ndarray:
+def binder_parameter(E1, nu1, E2, h0, a) -> np.ndarray:
     """eps = pi h0 E1/((1 - nu1^2) a E2): the one parameter of the dimensionless eq. (7).
 
     It equals (pi^2 X/2) C1z/C2z, the ratio of binder to particle compliance up to
@@ -210,7 +210,7 @@ def _compliance_from_moment(Q, E1, nu1, a):
     return representable_result(C, ("E1", "nu1", "a"), (E1, nu1, a))
 
 
-def compliance_from_operator(op: DiscreteOperator, E1, nu1, E2, h0, d, a=1.0) -> np.ndarray:
+def compliance_from_operator(op: DiscreteOperator, E1, nu1, E2, h0, d, a) -> np.ndarray:
     """C = delta_z/P_z from a given discretization (no error control)."""
     E1, nu1, E2, h0, d, a = _inputs(E1, nu1, E2, h0, d, a)
     Q = load_moment(op, binder_parameter(E1, nu1, E2, h0, a), d)
@@ -231,7 +231,7 @@ def _check_tolerance(estimate, rtol, strict):
     return ~bad
 
 
-def compliance_with_error(E1, nu1, E2, h0, d, a=1.0, method: str = "accurate", **resolution):
+def compliance_with_error(E1, nu1, E2, h0, d, a, method: str = "accurate", **resolution):
     """(C, error_estimate, converged): C of :func:`compliance` with its self-check.
 
     ``error_estimate`` is the relative estimate ``|C - C_check|/|C|``, C the value
@@ -265,7 +265,7 @@ def compliance_with_error(E1, nu1, E2, h0, d, a=1.0, method: str = "accurate", *
     return _compliance_from_moment(Q_ref, E1, nu1, a), estimate, converged
 
 
-def compliance(E1, nu1, E2, h0, d, a=1.0, method: str = "accurate", **resolution) -> np.ndarray:
+def compliance(E1, nu1, E2, h0, d, a, method: str = "accurate", **resolution) -> np.ndarray:
     r"""Normal compliance C = delta_z/P_z of eqs. (7), (9), vectorized over broadcast inputs.
 
     Parameters: ``E1`` particle Young's modulus, ``nu1`` its Poisson ratio
@@ -314,7 +314,7 @@ class NormalSolution:
     wall_time: float
 
 
-def solve(E1, nu1, E2, h0, d, a=1.0, method: str = "accurate", **resolution) -> NormalSolution:
+def solve(E1, nu1, E2, h0, d, a, method: str = "accurate", **resolution) -> NormalSolution:
     """Solve eq. (7) at one parameter point; the pressure profile and diagnostics.
 
     Scalar inputs only (see :func:`compliance` for the parameters). For

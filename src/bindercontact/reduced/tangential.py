@@ -354,7 +354,7 @@ def _physical(G1, nu1, G2, h0, d, a):
             shape_parameter(d), positive("a", a))
 
 
-def solve(G1, nu1, G2, h0, d, a=1.0, model: str = "vector", check: bool = True,
+def solve(G1, nu1, G2, h0, d, a, model: str = "vector", check: bool = True,
           **resolution) -> TangentialSolution:
     """Solve the tangential problem for one parameter set (scalars).
 
@@ -405,7 +405,7 @@ def solve(G1, nu1, G2, h0, d, a=1.0, model: str = "vector", check: bool = True,
     )
 
 
-def compliance(G1, nu1, G2, h0, d, a=1.0, model: str = "vector", check: bool = True,
+def compliance(G1, nu1, G2, h0, d, a, model: str = "vector", check: bool = True,
                **resolution) -> np.ndarray:
     """Tangential compliance C = delta_x/P_x (length/force), numpy-broadcast over the inputs.
 

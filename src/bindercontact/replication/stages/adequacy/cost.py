@@ -32,22 +32,22 @@ def cost_dataset(point, nu1, grading, target_grading, L, repeats_closed, repeats
     E1 = point["stiffness_ratio"] * M2
     h0, nu2, d = point["h0"], point["nu2"], point["d"]
     t0 = time.perf_counter()
-    normal.compliance(E1, nu1, M2, h0, d)
+    normal.compliance(E1, nu1, M2, h0, d, a=1.0)
     first_call = time.perf_counter() - t0
 
     def fem_cold(g):
         fem.clear_cache()
-        return fem.normal_compliance_with_error(E1, nu1, 1.0, nu2, h0, d, grading=g, L=L)
+        return fem.normal_compliance_with_error(E1, nu1, 1.0, nu2, h0, d, grading=g, L=L, a=1.0)
 
     def fem_target():
         fem.clear_cache()
-        return fem.normal_compliance(E1, nu1, 1.0, nu2, h0, d, grading=target_grading, L=L)
+        return fem.normal_compliance(E1, nu1, 1.0, nu2, h0, d, grading=target_grading, L=L, a=1.0)
 
     calls = [
         lambda: cf.normal_compliance(E1, nu1, M2, h0, d, estimate="best", a=1.0),
-        lambda: normal.compliance(E1, nu1, M2, h0, d),
+        lambda: normal.compliance(E1, nu1, M2, h0, d, a=1.0),
         lambda: fem_cold(grading),
-        lambda: fem.normal_compliance_with_error(E1, nu1, 1.0, nu2, h0, d, grading=grading, L=L),
+        lambda: fem.normal_compliance_with_error(E1, nu1, 1.0, nu2, h0, d, grading=grading, L=L, a=1.0),
         fem_target,
     ]
     n_rep = [repeats_closed, repeats_reduced, repeats_fem, repeats_fem, repeats_fem]

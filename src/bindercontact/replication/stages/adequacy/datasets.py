@@ -39,8 +39,8 @@ def binder_moduli(G2, nu2):
 def _reduced_models(E1, nu1, M2, Y2, h0, d):
     """The three compared models' compliances, stacked along ``COMPARED``."""
     return np.stack([
-        normal.compliance(E1, nu1, M2, h0, d),
-        normal.compliance(E1, nu1, Y2, h0, d),
+        normal.compliance(E1, nu1, M2, h0, d, a=1.0),
+        normal.compliance(E1, nu1, Y2, h0, d, a=1.0),
         cf.normal_compliance(E1, nu1, M2, h0, d, estimate="best", a=1.0),
     ])
 
@@ -55,7 +55,7 @@ def sweep_dataset(h0, nu2, stiffness_ratio, d, nu1, grading, L) -> xr.Dataset:
     H, N, K, D = sweep_grid(h0, nu2, stiffness_ratio, d)
     M2, Y2 = binder_moduli(1.0, N)
     E1 = K * M2
-    C_fem, C_err = fem.normal_compliance_with_error(E1, nu1, 1.0, N, H, D, grading=grading, L=L)
+    C_fem, C_err = fem.normal_compliance_with_error(E1, nu1, 1.0, N, H, D, grading=grading, L=L, a=1.0)
     C_model = _reduced_models(E1, nu1, M2, Y2, H, D)
     C1 = cf.binder_compliance_normal(M2, H, D, a=1.0)
     C2 = cf.particle_compliance_normal(E1, nu1, a=1.0)
@@ -80,7 +80,7 @@ def thin_layer_dataset(nu2, h0_thin, nu1, grading, L) -> xr.Dataset:
     nu2 = np.asarray(nu2, float)
     h0_thin = np.asarray(h0_thin, float)
     N, H = np.meshgrid(nu2, h0_thin, indexing="ij")
-    C, err = fem.normal_compliance_with_error(np.inf, nu1, 1.0, N, H, 0.0, grading=grading, L=L)
+    C, err = fem.normal_compliance_with_error(np.inf, nu1, 1.0, N, H, 0.0, grading=grading, L=L, a=1.0)
     M2, Y2 = binder_moduli(1.0, N)
     dims = ("nu2", "h0_thin")
     return xr.Dataset(
@@ -105,22 +105,22 @@ def thin_layer_dataset(nu2, h0_thin, nu1, grading, L) -> xr.Dataset:
 
 def punch_dataset(nu1, grading, L) -> xr.Dataset:
     """The two rigid punches on the particle by FEM (E1 = 1, a = 1) and their exact values."""
-    fr, fr_err = fem.punch_compliance_with_error(1.0, nu1, grading=grading, L=L)
-    bo, bo_err = fem.punch_compliance_with_error(1.0, nu1, interface="bonded", grading=grading, L=L)
+    fr, fr_err = fem.punch_compliance_with_error(1.0, nu1, grading=grading, L=L, a=1.0)
+    bo, bo_err = fem.punch_compliance_with_error(1.0, nu1, interface="bonded", grading=grading, L=L, a=1.0)
     M1 = moduli.constrained_modulus(moduli.shear_modulus(1.0, nu1), nu1)
     u = {"units": "1/(a E1)"}
     return xr.Dataset({
         "punch_frictionless_fem": ((), float(fr), {**u, "long_name": "frictionless rigid punch by FEM"}),
         "punch_frictionless_error": ((), float(fr_err),
                                      {**ONE, "long_name": "relative error estimate of the FEM frictionless punch"}),
-        "punch_frictionless_exact": ((), float(fem.frictionless_punch_compliance(1.0, nu1)),
+        "punch_frictionless_exact": ((), float(fem.frictionless_punch_compliance(1.0, nu1, a=1.0)),
                                      {**u, "long_name": "(1 - nu1^2)/(2 a E1), E1 Young's modulus"}),
-        "punch_with_constrained_E1": ((), float(fem.frictionless_punch_compliance(M1, nu1)),
+        "punch_with_constrained_E1": ((), float(fem.frictionless_punch_compliance(M1, nu1, a=1.0)),
                                       {**u, "long_name": "(1 - nu1^2)/(2 a E1) with E1 the constrained modulus"}),
         "punch_bonded_fem": ((), float(bo), {**u, "long_name": "bonded rigid punch by FEM"}),
         "punch_bonded_error": ((), float(bo_err),
                                {**ONE, "long_name": "relative error estimate of the FEM bonded punch"}),
-        "punch_bonded_exact": ((), float(fem.bonded_punch_compliance(1.0, nu1)),
+        "punch_bonded_exact": ((), float(fem.bonded_punch_compliance(1.0, nu1, a=1.0)),
                                {**u, "long_name": "bonded rigid punch, Mossakovskii"}),
     }, attrs={"punch_nu1": nu1})
 

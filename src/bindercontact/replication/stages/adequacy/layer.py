@@ -64,7 +64,7 @@ def layer_validation_dataset(n_points, seed, h0_range, nu2_range, log10_ratio_ra
     C_fem, C_fem_err = fem.normal_compliance_with_error(*args, grading=fem_grading, L=fem_L)
     C, est = layer.normal_compliance_with_error(*args, modes=modes, lens_modes=lens_modes)
     study = np.stack([layer.normal_compliance(*args, modes=m, lens_modes=lens_modes) for m in mode_study])
-    C_red = normal.compliance(E1, p["nu1"], M2, p["h0"], p["d"])
+    C_red = normal.compliance(E1, p["nu1"], M2, p["h0"], p["d"], a=1.0)
     box = {"h0": p["h0"], "nu2": p["nu2"], "stiffness_ratio": p["stiffness_ratio"], "d": p["d"], "nu1": p["nu1"]}
     return layer_comparison_dataset(
         box, index, mode_study, C_fem, C_fem_err, C, est, study, C_red,

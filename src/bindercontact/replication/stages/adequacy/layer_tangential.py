@@ -55,7 +55,7 @@ def layer_tangential_validation_dataset(n_points, seed, h0_range, nu2_range, log
     C, est = layer_tangential.tangential_compliance_with_error(*args, modes=modes, lens_modes=lens_modes)
     study = np.stack([layer_tangential.tangential_compliance(*args, modes=m, lens_modes=lens_modes)
                       for m in mode_study]).reshape(len(mode_study), idx.size)
-    C_red = np.atleast_1d(tangential.compliance(p["stiffness_ratio"], p["nu1"], 1.0, p["h0"], p["d"]))
+    C_red = np.atleast_1d(tangential.compliance(p["stiffness_ratio"], p["nu1"], 1.0, p["h0"], p["d"], a=1.0))
     return layer_comparison_dataset(
         {k: p[k] for k in _BOX}, idx, mode_study, C_fem, C_fem_err, C, est, study, C_red,
         names={"load": "tangential", "compliance": "delta_x/T", "fem": "mode-1 FEM",

@@ -48,7 +48,7 @@ def tangential_adequacy_dataset(h0, nu2, stiffness_ratio, d, nu1, grading, L) ->
     H, N, K, D = sweep_grid(h0, nu2, stiffness_ratio, d)
     C_fem, C_err = fem.tangential_compliance_with_error(K, nu1, 1.0, N, H, D, grading=grading, L=L)
     C_model = np.stack([
-        np.broadcast_to(tangential.compliance(K[:, :1], nu1, 1.0, H[:, :1], D[:, :1]), H.shape),
+        np.broadcast_to(tangential.compliance(K[:, :1], nu1, 1.0, H[:, :1], D[:, :1], a=1.0), H.shape),
         np.broadcast_to(cf.tangential_compliance(K, nu1, 1.0, H, D, estimate="best", a=1.0), H.shape),
     ])
     C1 = cf.binder_compliance_tangential(1.0, H, D, a=1.0)

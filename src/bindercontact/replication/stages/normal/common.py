@@ -24,7 +24,7 @@ def reference_compliance(ratio, nu1, h0, d, reference: dict) -> np.ndarray:
     """C of the accurate discretization at the ``reference`` resolution (levels, order,
     coarse; no error control), units 1/(a E2)."""
     op = nm.accurate_operator(**reference)
-    return nm.compliance_from_operator(op, ratio, nu1, 1.0, h0, d)
+    return nm.compliance_from_operator(op, ratio, nu1, 1.0, h0, d, a=1.0)
 
 
 def pr_min_slope(sol: nm.NormalSolution, a: float = 1.0) -> float:

@@ -34,7 +34,7 @@ def convergence_dataset(ratios, d: float, h0_over_a: float, nu1: float, N_values
 
     def paper(kernel, M, n, pz="exact"):
         op = nm.paper_operator(int(n), int(M), kernel, pz)
-        return nm.compliance_from_operator(op, ratios, nu1, 1.0, h0, d)
+        return nm.compliance_from_operator(op, ratios, nu1, 1.0, h0, d, a=1.0)
 
     C = np.array([[[paper(k, M, n) for n in N] for M in Ms] for k in kernels])  # (kernel, M, N, ratio)
     err = C / ref - 1.0
@@ -48,9 +48,9 @@ def convergence_dataset(ratios, d: float, h0_over_a: float, nu1: float, N_values
 
     steps = np.asarray(accurate_steps, dtype=int)
     pairs = [nm.accurate_resolutions(levels=int(s), order=int(s)) for s in steps]
-    acc = np.array([nm.compliance_from_operator(nm.accurate_operator(**base), ratios, nu1, 1.0, h0, d)
+    acc = np.array([nm.compliance_from_operator(nm.accurate_operator(**base), ratios, nu1, 1.0, h0, d, a=1.0)
                     for base, _ in pairs])
-    chk = np.array([nm.compliance_from_operator(nm.accurate_operator(**check), ratios, nu1, 1.0, h0, d)
+    chk = np.array([nm.compliance_from_operator(nm.accurate_operator(**check), ratios, nu1, 1.0, h0, d, a=1.0)
                     for _, check in pairs])
     sizes = np.array([nm.accurate_operator(**base).size for base, _ in pairs])
 

@@ -90,7 +90,7 @@ def cost_dataset(ratio: float, d: float, h0_over_a: float, nu1: float, repeats: 
     i_acc, i_gen = families.index("accurate"), families.index("nystrom-quad")
     R = ratio_grid(sweep_ratios)
     dgrid = np.asarray(sweep_d, dtype=float)[:, None]
-    sweep_t = median_seconds(lambda: nm.compliance(R[None, :], nu1, 1.0, h0, dgrid), sweep_repeats)
+    sweep_t = median_seconds(lambda: nm.compliance(R[None, :], nu1, 1.0, h0, dgrid, a=1.0), sweep_repeats)
     sweep_t /= dgrid.size * R.size
 
     data = {

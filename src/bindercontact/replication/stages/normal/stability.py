@@ -34,14 +34,14 @@ def stability_dataset(ratios, h0_values, d_values, nu1: float, paper_N: int, pap
     coarse = dict(coarse_resolution)
     shape = (h0s.size, ds_.size, ratios.size)
     H, D, R = np.meshgrid(h0s, ds_, ratios, indexing="ij")
-    eps = nm.binder_parameter(R, nu1, 1.0, H)
+    eps = nm.binder_parameter(R, nu1, 1.0, H, a=1.0)
     ref = reference_compliance(R, nu1, H, D, reference)
     methods = ["paper", "paper-exact-kernel"]
-    errs = np.stack([nm.compliance(R, nu1, 1.0, H, D, method=m, N=paper_N, M=paper_M) / ref - 1.0
+    errs = np.stack([nm.compliance(R, nu1, 1.0, H, D, method=m, N=paper_N, M=paper_M, a=1.0) / ref - 1.0
                      for m in methods])
     with quiet():
-        C_acc, est, conv = nm.compliance_with_error(R, nu1, 1.0, H, D)
-        C_c, est_c, conv_c = nm.compliance_with_error(R, nu1, 1.0, H, D, **coarse)
+        C_acc, est, conv = nm.compliance_with_error(R, nu1, 1.0, H, D, a=1.0)
+        C_c, est_c, conv_c = nm.compliance_with_error(R, nu1, 1.0, H, D, **coarse, a=1.0)
     op_acc = nm.accurate_operator(**nm.accurate_resolutions()[1])
     op_pap = nm.paper_operator(paper_N, paper_M, "exact")
     cond = np.empty((2,) + shape)

@@ -37,13 +37,13 @@ def sweep_dataset(ratios, d_values, h0_over_a: float, nu1: float, methods_resolu
 
     def accurate_grid(rs):
         tick = Progress(len(rs) * len(d), "accurate solves (normal)")
-        sols = [[tick.step(nm.solve(r, nu1, 1.0, h0, dd, **mres["accurate"])) for r in rs] for dd in d]
+        sols = [[tick.step(nm.solve(r, nu1, 1.0, h0, dd, **mres["accurate"], a=1.0)) for r in rs] for dd in d]
         return sols, np.array([[s.C for s in row] for row in sols])
 
     sols, C_acc = accurate_grid(ratios)
     C = np.stack(
         [C_acc]
-        + [nm.compliance(ratios[None, :], nu1, 1.0, h0, d[:, None], method=m, **mres[m]) for m in methods[1:]]
+        + [nm.compliance(ratios[None, :], nu1, 1.0, h0, d[:, None], method=m, **mres[m], a=1.0) for m in methods[1:]]
     )
     est = np.array([[s.error_estimate for s in row] for row in sols])
     conv = np.array([[s.converged for s in row] for row in sols])
@@ -60,7 +60,7 @@ def sweep_dataset(ratios, d_values, h0_over_a: float, nu1: float, methods_resolu
     ext = np.asarray(extreme_ratios, dtype=float)
     ext_sols, C_ext = accurate_grid(ext)
     lim = np.array([[_limit_deviations(s, h0, dd) for s in row] for row, dd in zip(ext_sols, d)])
-    eps_ext = nm.binder_parameter(ext, nu1, 1.0, h0)
+    eps_ext = nm.binder_parameter(ext, nu1, 1.0, h0, a=1.0)
 
     dims, dm = ("d", "ratio"), ("scheme", "d", "ratio")
     data = {

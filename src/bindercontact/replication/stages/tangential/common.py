@@ -36,7 +36,7 @@ def solve(ratio, nu1, h0, d, model, resolution, check=True) -> T.TangentialSolut
     """:func:`bindercontact.reduced.tangential.solve` at G1/G2 = ``ratio``, a = G2 = 1."""
     with quiet():
         return T.solve(float(ratio), float(nu1), 1.0, float(h0), float(d), model=model, check=check,
-                       **resolution)
+                       **resolution, a=1.0)
 
 
 def qrho_min_slope(sol: T.TangentialSolution, theta=None) -> float:
