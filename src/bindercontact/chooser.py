@@ -57,7 +57,6 @@ from __future__ import annotations
 import sys
 import time
 from dataclasses import dataclass, field
-from functools import partial
 
 import numpy as np
 
@@ -69,13 +68,6 @@ from bindercontact.fem.mesh import range_text as fem_range_text
 from bindercontact.fem.mesh import supported as fem_supported
 from bindercontact.layer import normal as layer
 from bindercontact.layer import tangential as layer_tangential
-
-#: The models, cheapest first.
-MODELS = ("closed_form", "corrected", "interpolated", "layer_interpolated", "layer", "fem")
-
-
-#: The models whose cost is that of a table look-up (no solver runs).
-TABLE_MODELS = ("closed_form", "corrected", "interpolated", "layer_interpolated")
 
 #: Wall seconds of one FEM solve with its error estimate (two meshes), one thread, cold mesh cache:
 #: the largest of four asphalt-mastic geometries of ``workflow/benchmarks/fem_cost.py`` (median 0.95 s
@@ -144,20 +136,18 @@ def _most_accurate(values, bounds, shape) -> ChosenLaw:
     return ChosenLaw(C, 1.0 / (2.0 * C), err, model, bounds, None, True, note)
 
 
-def _choose(problem, cheap, C_int, fast_layer, ratio, nu1, nu2, h0, d, a, G2, rtol, allow_fem):
-    """Shared selection: ``cheap`` maps closed_form/corrected to values, ``fast_layer()`` gives
-    (C, bound) of the tabulated layer model; returns a :class:`ChosenLaw`."""
-    shape = C_int[0].shape
-    if nu2 is None:
-        C = C_int[0]
+def _choose(joint: _Joint, rtol, allow_fem, nu2_given: bool) -> ChosenLaw:
+    """Each element served by the first model of :data:`METHODS` whose bound meets ``rtol``
+    (without ``rtol``: the table-cost model of smallest bound); a :class:`ChosenLaw`."""
+    shape = joint.reduced[0].shape
+    if not nu2_given:
+        C = joint.reduced[0]
         return ChosenLaw(C, 1.0 / (2.0 * C), np.full(shape, np.nan), np.full(shape, "interpolated", dtype=object),
                          {}, None, False, "nu2 not given: the modelling error against full elasticity is unknown; "
                          "the value is the reduced model's")
-    e_m = envelope.modelling_bound(problem, h0 / a, nu2, ratio, d, nu1)
-    values = {"closed_form": cheap["closed_form"], "corrected": cheap["corrected"], "interpolated": C_int[0]}
-    bounds = {k: _combined(np.abs(v / C_int[0] - 1.0) + C_int[1], e_m) for k, v in values.items()}
-    bounds["interpolated"] = _combined(C_int[1], e_m)
-    values["layer_interpolated"], bounds["layer_interpolated"] = (np.asarray(x) for x in fast_layer())
+    values, bounds = {}, {}
+    for name in TABLE_MODELS:
+        values[name], bounds[name] = METHODS[name].serve(joint)
     if rtol is None:
         return _most_accurate(values, bounds, shape)
     C = np.full(shape, np.nan)
@@ -168,37 +158,42 @@ def _choose(problem, cheap, C_int, fast_layer, ratio, nu1, nu2, h0, d, a, G2, rt
         ok = open_ & (bounds[name] <= rtol)
         C[ok], err[ok], model[ok] = values[name][ok], bounds[name][ok], name
         open_ &= ~ok
-    for name in ("layer", "fem"):
+    for name in MODELS[len(TABLE_MODELS):]:
+        method = METHODS[name]
         bounds[name] = np.full(shape, np.nan)
-        if name == "layer":
-            todo = open_ & envelope.in_box(h0 / a, nu2, ratio, d, nu1)
-        else:
-            todo = open_ & fem_supported(h0 / a, _shear_ratio(problem, ratio, nu1, nu2))
+        todo = open_ & method.offered(joint)
         if not todo.any():
             continue
-        if name == "fem" and not allow_fem:
-            raise _fem_required(problem, todo, rtol, h0 / a, nu2, ratio, d, nu1)
-        Cm, b = _expensive(problem, name, ratio, nu1, nu2, h0, d, a, G2, todo)
+        if method.fem and not allow_fem:
+            raise _fem_required(joint.problem, todo, rtol, joint.h0 / joint.a, joint.nu2, joint.ratio, joint.d,
+                                joint.nu1)
+        Cm, b = method.serve(joint, todo)
         bounds[name][todo] = b
         ok = np.zeros(shape, bool)
         ok[todo] = b <= rtol
         C[ok], err[ok], model[ok] = Cm[ok[todo]], b[ok[todo]], name
         open_ &= ~ok
     if open_.any():
-        i = np.unravel_index(np.flatnonzero(open_)[0], shape)
-        element = f"element {tuple(int(k) for k in i)}" if shape else "the joint"
-        where = (f"{element} (h0/a={float(h0[i] / a[i]):.4g}, nu2={float(nu2[i])!r}, "
-                 f"{'E1/E2' if problem == 'normal' else 'G1/G2'}={float(ratio[i]):.4g})")
-        if np.isnan(bounds["fem"][i]):
-            raise ToleranceNotMet(f"rtol={rtol!r} is not met at {where}: no cheaper model meets it and the joint is "
-                                  "outside the FEM's supported range; outside the layer model's validated box no "
-                                  f"model's bound is known (allowed: joints with {fem_range_text()}, or a larger "
-                                  "rtol)")
-        raise ToleranceNotMet(f"rtol={rtol!r} is not met at {where}: FEM's error estimate there is "
-                              f"{float(bounds['fem'][i]):.3g} (allowed: rtol above it)")
+        raise _not_met(joint, open_, rtol, bounds["fem"])
     note = ("each element served by the cheapest model whose bound (numerical plus modelling error against full "
             f"elasticity) is <= rtol = {rtol:g}")
     return ChosenLaw(C, 1.0 / (2.0 * C), err, model, bounds, rtol, True, note)
+
+
+def _not_met(joint: _Joint, open_, rtol, fem_bound) -> ToleranceNotMet:
+    """The error for the first element that no model, FEM included, serves within ``rtol``."""
+    shape = open_.shape
+    i = np.unravel_index(np.flatnonzero(open_)[0], shape)
+    element = f"element {tuple(int(k) for k in i)}" if shape else "the joint"
+    where = (f"{element} (h0/a={float(joint.h0[i] / joint.a[i]):.4g}, nu2={float(joint.nu2[i])!r}, "
+             f"{'E1/E2' if joint.problem == 'normal' else 'G1/G2'}={float(joint.ratio[i]):.4g})")
+    if np.isnan(fem_bound[i]):
+        return ToleranceNotMet(f"rtol={rtol!r} is not met at {where}: no cheaper model meets it and the joint is "
+                               "outside the FEM's supported range; outside the layer model's validated box no "
+                               f"model's bound is known (allowed: joints with {fem_range_text()}, or a larger "
+                               "rtol)")
+    return ToleranceNotMet(f"rtol={rtol!r} is not met at {where}: FEM's error estimate there is "
+                           f"{float(fem_bound[i]):.3g} (allowed: rtol above it)")
 
 
 def box_names(problem: str) -> dict:
@@ -262,21 +257,139 @@ def _shear_ratio(problem, ratio, nu1, nu2):
     return ratio * moduli.constrained_modulus(1.0, nu2) / (2.0 * (1.0 + nu1))
 
 
-def _expensive(problem, name, ratio, nu1, nu2, h0, d, a, G2, mask):
-    """(C, bound) of the layer model or FEM at the elements of ``mask`` (1-d arrays)."""
-    G1_or_E1 = ratio[mask] * (moduli.constrained_modulus(G2[mask], nu2[mask]) if problem == "normal" else G2[mask])
-    args = (G1_or_E1, nu1[mask], G2[mask], nu2[mask], h0[mask], d[mask], a[mask])
-    if name == "layer":
-        f = (layer.normal_compliance_with_error if problem == "normal"
-             else layer_tangential.tangential_compliance_with_error)
-        C, est = f(*args)
-        return np.asarray(C), envelope.layer_bound(est)
-    from bindercontact.fem import normal as fem  # the FEM packages are imported only when FEM serves
+# ------------------------------------------------------------ the joint -------
+@dataclass(frozen=True)
+class _Joint:
+    """One load's broadcast inputs, and what the models' bounds share.
 
-    f = fem.normal_compliance_with_error if problem == "normal" else fem.tangential_compliance_with_error
-    return _fem_one_by_one(f, args, problem)
+    ``particle`` E1 (normal) or G1 (tangential), ``binder`` the binder modulus of the
+    reduced model (E2 = M2, constrained, or G2), ``G2`` its shear modulus, ``nu2`` its
+    Poisson ratio (zeros where not given); ``reduced`` (C, bound) of the interpolated
+    reduced model; ``envelope`` the reduced model's modelling bound against full
+    elasticity (:func:`bindercontact.fastlaw.envelope.modelling_bound`; None without nu2).
+    """
+
+    problem: str
+    particle: np.ndarray
+    nu1: np.ndarray
+    binder: np.ndarray
+    G2: np.ndarray
+    nu2: np.ndarray
+    h0: np.ndarray
+    d: np.ndarray
+    a: np.ndarray
+    reduced: tuple
+    envelope: np.ndarray | None
+
+    @property
+    def ratio(self) -> np.ndarray:
+        """E1/E2 (normal, E2 constrained) or G1/G2: the stiffness ratio of the box."""
+        return self.particle / self.binder
+
+    def law(self, module, suffix: str = ""):
+        """``module``'s ``<problem>_compliance<suffix>``."""
+        return getattr(module, f"{self.problem}_compliance{suffix}")
+
+    def joint_args(self, mask) -> tuple:
+        """(E1 or G1, nu1, G2, nu2, h0, d, a) at the elements of ``mask``, as the layer model and FEM take them."""
+        ratio = self.ratio[mask]
+        G2, nu2 = self.G2[mask], self.nu2[mask]
+        particle = ratio * (moduli.constrained_modulus(G2, nu2) if self.problem == "normal" else G2)
+        return particle, self.nu1[mask], G2, nu2, self.h0[mask], self.d[mask], self.a[mask]
 
 
+def _joint(problem, particle, nu1, binder, G2, h0, d, a, nu2, nu2_given) -> _Joint:
+    """The joint of one load, with the interpolated reduced model and (given nu2) its envelope."""
+    reduced = tuple(np.asarray(x) for x in getattr(interpolated, f"{problem}_compliance_with_bound")(
+        particle, nu1, binder, h0, d, a))
+    e_m = envelope.modelling_bound(problem, h0 / a, nu2, particle / binder, d, nu1) if nu2_given else None
+    return _Joint(problem, particle, nu1, binder, G2, nu2, h0, d, a, reduced, e_m)
+
+
+# ------------------------------------------------------------ the models ------
+def _against_reduced(joint: _Joint, C) -> np.ndarray:
+    """A cheap model's bound: its difference from the interpolated reduced model, plus that
+    model's table bound, combined with the reduced model's modelling bound."""
+    return _combined(np.abs(C / joint.reduced[0] - 1.0) + joint.reduced[1], joint.envelope)
+
+
+def _serve_closed_form(joint: _Joint):
+    C = np.asarray(joint.law(closed_form)(joint.particle, joint.nu1, joint.binder, joint.h0, joint.d, joint.a,
+                                          estimate="best"))
+    return C, _against_reduced(joint, C)
+
+
+def _serve_corrected(joint: _Joint):
+    C = np.asarray(joint.law(corrected)(joint.particle, joint.nu1, joint.binder, joint.h0, joint.d, joint.a))
+    return C, _against_reduced(joint, C)
+
+
+def _serve_interpolated(joint: _Joint):
+    return joint.reduced[0], _combined(joint.reduced[1], joint.envelope)
+
+
+def _serve_layer_interpolated(joint: _Joint):
+    return tuple(np.asarray(x) for x in joint.law(layer_interpolated, "_with_bound")(
+        joint.particle, joint.nu1, joint.binder, joint.h0, joint.d, joint.a, joint.nu2))
+
+
+def _serve_layer(joint: _Joint, mask):
+    solver = layer.normal_compliance_with_error if joint.problem == "normal" else \
+        layer_tangential.tangential_compliance_with_error
+    C, est = solver(*joint.joint_args(mask))
+    return np.asarray(C), envelope.layer_bound(est)
+
+
+def _serve_fem(joint: _Joint, mask):
+    from bindercontact import fem  # the FEM packages are imported only when FEM serves
+
+    return _fem_one_by_one(joint.law(fem, "_with_error"), joint.joint_args(mask), joint.problem)
+
+
+def _in_box(joint: _Joint):
+    """Where the layer model's bound is known: its validated box."""
+    return envelope.in_box(joint.h0 / joint.a, joint.nu2, joint.ratio, joint.d, joint.nu1)
+
+
+def _fem_supported(joint: _Joint):
+    """Where FEM's error estimate was verified (:func:`bindercontact.fem.mesh.supported`)."""
+    return fem_supported(joint.h0 / joint.a, _shear_ratio(joint.problem, joint.ratio, joint.nu1, joint.nu2))
+
+
+@dataclass(frozen=True)
+class Method:
+    """A model the chooser serves (an entry of :data:`METHODS`).
+
+    ``serve(joint)`` gives (C, bound) at every element for a table-cost model
+    (``table_cost``), ``serve(joint, mask)`` at the elements of ``mask`` for a solver,
+    which runs only where ``offered(joint)``; ``fem``: it needs ``allow_fem=True``.
+    """
+
+    name: str
+    table_cost: bool
+    serve: object
+    offered: object = None
+    fem: bool = False
+
+
+#: The chooser's registry of models, cheapest first: a new model family is one entry here.
+METHODS = {m.name: m for m in (
+    Method("closed_form", True, _serve_closed_form),
+    Method("corrected", True, _serve_corrected),
+    Method("interpolated", True, _serve_interpolated),
+    Method("layer_interpolated", True, _serve_layer_interpolated),
+    Method("layer", False, _serve_layer, _in_box),
+    Method("fem", False, _serve_fem, _fem_supported, fem=True),
+)}
+
+#: The models' names, cheapest first.
+MODELS = tuple(METHODS)
+
+#: The models whose cost is that of a table look-up (no solver runs).
+TABLE_MODELS = tuple(name for name, m in METHODS.items() if m.table_cost)
+
+
+# ------------------------------------------------------------ the laws --------
 def normal(E1, nu1, E2, *, h0, d, a, nu2=None, rtol=None, allow_fem=False) -> ChosenLaw:
     """Normal compliance of the joint by the cheapest model meeting ``rtol`` (module docstring).
 
@@ -292,13 +405,9 @@ def normal(E1, nu1, E2, *, h0, d, a, nu2=None, rtol=None, allow_fem=False) -> Ch
                        h0=positive("h0", h0), d=shape_parameter(d), a=positive("a", a),
                        nu2=poisson_ratio("nu2", 0.0 if nu2 is None else nu2))
     E1, nu1, E2, h0, d, a, nu2_a = arrays
-    cheap = {"closed_form": np.asarray(closed_form.normal_compliance(E1, nu1, E2, h0, d, a, estimate="best")),
-             "corrected": np.asarray(corrected.normal_compliance(E1, nu1, E2, h0, d, a))}
-    C_int = tuple(np.asarray(x) for x in interpolated.normal_compliance_with_bound(E1, nu1, E2, h0, d, a))
     G2 = moduli.shear_from_constrained(E2, nu2_a)
-    fast_layer = partial(layer_interpolated.normal_compliance_with_bound, E1, nu1, E2, h0, d, a, nu2_a)
-    return _choose("normal", cheap, C_int, fast_layer, E1 / E2, nu1, None if nu2 is None else nu2_a, h0, d, a, G2,
-                   rtol, flag("allow_fem", allow_fem))
+    joint = _joint("normal", E1, nu1, E2, G2, h0, d, a, nu2_a, nu2 is not None)
+    return _choose(joint, rtol, flag("allow_fem", allow_fem), nu2 is not None)
 
 
 def tangential(G1, nu1, G2, *, h0, d, a, nu2=None, rtol=None, allow_fem=False) -> ChosenLaw:
@@ -313,9 +422,5 @@ def tangential(G1, nu1, G2, *, h0, d, a, nu2=None, rtol=None, allow_fem=False) -
                        h0=positive("h0", h0), d=shape_parameter(d), a=positive("a", a),
                        nu2=poisson_ratio("nu2", 0.0 if nu2 is None else nu2))
     G1, nu1, G2, h0, d, a, nu2_a = arrays
-    cheap = {"closed_form": np.asarray(closed_form.tangential_compliance(G1, nu1, G2, h0, d, a, estimate="best")),
-             "corrected": np.asarray(corrected.tangential_compliance(G1, nu1, G2, h0, d, a))}
-    C_int = tuple(np.asarray(x) for x in interpolated.tangential_compliance_with_bound(G1, nu1, G2, h0, d, a))
-    fast_layer = partial(layer_interpolated.tangential_compliance_with_bound, G1, nu1, G2, h0, d, a, nu2_a)
-    return _choose("tangential", cheap, C_int, fast_layer, G1 / G2, nu1, None if nu2 is None else nu2_a, h0, d, a,
-                   G2, rtol, flag("allow_fem", allow_fem))
+    joint = _joint("tangential", G1, nu1, G2, G2, h0, d, a, nu2_a, nu2 is not None)
+    return _choose(joint, rtol, flag("allow_fem", allow_fem), nu2 is not None)
