@@ -1,6 +1,7 @@
 # bindercontact: executable replication of Zhu, Chang & Rish (1996).
 # `snakemake --cores 2` rebuilds everything; `snakemake --cores 2 hfunc` one stage.
 import sys
+from pathlib import Path
 
 from bindercontact.replication.config import ConfigError, check_config
 
@@ -9,7 +10,7 @@ configfile: "config/config.yaml"
 
 
 try:
-    check_config(config, workflow.source_path("workflow/schemas/config.schema.yaml"))
+    check_config(config, Path(workflow.basedir) / "workflow" / "schemas")
 except ConfigError as err:
     sys.exit(f"bindercontact: {err}")
 

@@ -1,5 +1,9 @@
-# The paper's scenes and the resolution of each stage. See workflow/schemas/ for
-# every key's meaning and allowed range.
+# The paper's scenes and the resolution of each stage, nested by subject. See
+# workflow/schemas/ (one schema file per top-level section) for every key's meaning and
+# allowed range. One vocabulary: h0_over_a (binder thickness h0/a), stiffness_ratio (the
+# linear modulus ratio E1/E2, G1/G2 or E1/M2, as the stage says), log10_ratio (its log10),
+# d, nu1, nu2; a key ending in _range is [low, high]; n_<axis> counts the points of an axis.
+# Cluster resources (runtime, memory) are the profiles' (workflow/profiles/*/config.yaml).
 kernel:
   n_linear: 200
   n_log: 200
@@ -29,220 +33,226 @@ bounds:
 plot:
   dpi: 150
 scene:
-  # The paper's Fig. 4 scene (stages 4-6 and the adequacy stage use it).
+  # The paper's Fig. 4 scene (normal, tangential and adequacy use it).
   h0_over_a: 0.25
   nu1: 0.2
   d: [0.0, 0.25, 0.5]
-adequacy:
-  # FEM against the reduced model: sweep axes (ascending), thin-layer study,
-  # convergence point and levels, FEM resolution (mesh grading, truncation radius L/a).
-  h0: [0.02, 0.1, 0.25]
-  nu2: [0.0, 0.3, 0.45]
-  stiffness_ratio: [0.1, 1.0, 10.0]
-  d: [0.0, 0.5]
-  h0_thin: [0.01, 0.02, 0.05]
-  convergence_point: {h0: 0.1, nu2: 0.3, stiffness_ratio: 1.0, d: 0.25}
-  gradings: [0.125, 0.18, 0.25, 0.35, 0.5]
-  radii: [10.0, 30.0, 100.0, 300.0, 1000.0]
-  grading: 0.35
-  L: 1000.0
-  check_grading: 0.18
-  convergence_L_grading: 0.25
-adequacy_tangential:
-  # Mode-1 FEM against the reduced tangential model (10)-(14) and the closed form (43):
-  # sweep axes (ascending; the stiffness ratio is G1/G2) and the FEM resolution.
-  h0: [0.02, 0.1, 0.25]
-  nu2: [0.0, 0.3, 0.45]
-  stiffness_ratio: [0.1, 1.0, 10.0]
-  d: [0.0, 0.5]
-  grading: 0.18
-  L: 1000.0
-adequacy_layer:
-  # The edge-aware layer model against FEM on held-out points drawn at random over the
-  # box (ranges as [low, high]; E1/M2 log-uniform), split into n_chunks jobs.
-  n_points: 40
-  seed: 14
-  h0_range: [0.01, 0.25]
-  nu2_range: [0.0, 0.45]
-  log10_ratio_range: [-2.0, 2.0]
-  d_range: [0.0, 0.9]
-  nu1_range: [0.0, 0.4]
-  fem_grading: 0.18
-  fem_L: 1000.0
-  modes: 4
-  lens_modes: 1
-  mode_study: [1, 2, 4, 6]
-  n_chunks: 4
-adequacy_layer_tangential:
-  # The same for the tangential load against mode-1 FEM (log10_ratio_range: G1/G2).
-  n_points: 24
-  seed: 20261214
-  h0_range: [0.01, 0.25]
-  nu2_range: [0.0, 0.45]
-  log10_ratio_range: [-2.0, 2.0]
-  d_range: [0.0, 0.9]
-  nu1_range: [0.0, 0.4]
-  fem_grading: 0.18
-  fem_L: 1000.0
-  modes: 4
-  lens_modes: 1
-  mode_study: [1, 2, 4, 6]
-  n_chunks: 4
-adequacy_cost:
-  point: {h0: 0.1, nu2: 0.3, stiffness_ratio: 1.0, d: 0.25}
-  grading: 0.35
-  target_grading: 0.18
-  L: 1000.0
-  repeats_closed: 200
-  repeats_reduced: 20
-  repeats_fem: 3
-model_choice:
-  # The contact law that chooses its model: tolerances (the held-out check and the map),
-  # the map's grid (n_h0 log-spaced h0/a, n_ratio log-spaced E1/M2 or G1/G2, per nu2).
-  tolerances: [0.01, 0.05]
-  nu2: [0.0, 0.3, 0.45]
-  h0_range: [0.01, 0.25]
-  n_h0: 16
-  log10_ratio_range: [-2.0, 2.0]
-  n_ratio: 17
-  d: 0.25
-  nu1: 0.2
-envelope:
-  # Modelling-error envelope of the reduced models (nodes in h0/a, nu2, log10 ratio; max
-  # over the grids of d and nu1), its relative margin between nodes, and the validation's
-  # random points (per problem) and seed.
-  h0: [0.01, 0.025, 0.05, 0.1, 0.15, 0.2, 0.25]
-  nu2: [0.0, 0.15, 0.3, 0.4, 0.45]
-  log10_ratio: [-2.0, -1.5, -1.0, -0.5, 0.0, 0.5, 1.0, 1.5, 2.0]
-  d: [0.0, 0.45, 0.9]
-  nu1: [0.0, 0.4]
-  margin: 0.25
-  n_points: 150
-  seed: 2026
-layer_table:
-  # The layer model at closed-form cost (bindercontact.layer_interpolated): Chebyshev
-  # nodes per axis (h0/a, nu2 axis, log10 ratio, d, nu1) per problem, node solves split
-  # into n_chunks jobs, the table's bound = factor x the largest error on the
-  # calibration points (rounded up), the relative margin on the tabulated layer bound,
-  # the held-out validation's random points (per problem) and seed, and its benchmark:
-  # contacts per timed call of the tabulated law and the number of timed calls.
-  counts:
-    normal: {h0_over_a: 8, nu2: 8, log10_ratio: 15, d: 6, nu1: 5}
-    tangential: {h0_over_a: 7, nu2: 5, log10_ratio: 15, d: 6, nu1: 6}
-  n_chunks: 8
-  calibration_points: 1000
-  calibration_seed: 11
-  factor: 2.0
-  layer_margin: 0.25
-  n_points: 1000
-  seed: 2029
-  timed_contacts: 100000
-  timed_repeats: 5
 normal:
-  # Stage 4 sweep (the Fig. 4 scene above): E1/E2 log grid, each method's resolution,
-  # and the extreme ratios at which the limits (17), (20), (22), (24) are measured.
-  ratios: {lo: 1.0e-3, hi: 1.0e+3, n: 61}
-  methods_resolution:
-    accurate: {}
-    paper: {N: 160, M: 4}
-    paper-exact-kernel: {N: 160, M: 4}
-  extreme_ratios: [1.0e-8, 1.0e-6, 1.0e+6, 1.0e+8]
-normal_convergence:
-  # Each method's error as its resolution grows, against the accurate discretization
-  # at `reference` (no error control); the P_z rules of (A12) at M = pz_M.
-  ratios: [0.01, 1.0, 100.0]
-  d: 0.25
-  N_values: [5, 10, 20, 40, 80, 160, 320]
-  M_values: [1, 2, 4, 8]
-  pz_M: 4
-  accurate_steps: [2, 3, 4, 5, 6, 7, 8, 9, 10, 12, 14]
-  reference: {levels: 20, order: 18, coarse: 2}
-normal_stability:
-  ratios: {lo: 1.0e-6, hi: 1.0e+6, n: 25}
-  h0_values: [0.01, 0.25, 1.0]
-  d_values: [0.0, 0.5, 0.999]
-  paper_N: 40
-  paper_M: 4
-  gauss_N: [10, 40, 160]
-  gauss_M: [1, 2, 4, 8, 16]
-  coarse_resolution: {levels: 4, order: 4}
-  reference: {levels: 20, order: 18, coarse: 2}
-normal_errata:
-  # The printed forms of Appendix A against the intended scheme (kernel I_a) at one
-  # point of the Fig. 4 scene; Delta = 1/(2N) tried at contact radius a; the end
-  # weights of (A12) at each N of pz_N.
-  ratio: 1.0
-  d: 0.25
-  N: 40
-  M: 4
-  a: 2.0
-  pz_N: [10, 40, 160]
-normal_cost:
-  # Benchmark at one scene point: medians of repeats, single-threaded (OPENBLAS_NUM_THREADS=1);
-  # the time per point of a sweep over the Fig. 4 grid (normal.ratios, scene.d), median
-  # of sweep_repeats.
-  ratio: 1.0
-  d: 0.25
-  repeats: 5
-  cold_repeats: 3
-  accurate_steps: [3, 4, 5, 6, 7, 8, 10, 12]
-  paper_N: [10, 20, 40, 80, 160, 320]
-  paper_M: 4
-  generic_steps: [3, 4, 5, 6]
-  targets: [1.0e-8, 1.0e-6, 1.0e-4]
-  reference: {levels: 20, order: 18, coarse: 2}
-  sweep_repeats: 2
+  sweep:
+    # Stage 4 sweep (the Fig. 4 scene above): E1/E2 log grid, each method's resolution,
+    # and the extreme ratios at which the limits (17), (20), (22), (24) are measured.
+    stiffness_ratio: {lo: 1.0e-3, hi: 1.0e+3, n: 61}
+    methods_resolution:
+      accurate: {}
+      paper: {N: 160, M: 4}
+      paper-exact-kernel: {N: 160, M: 4}
+    extreme_stiffness_ratio: [1.0e-8, 1.0e-6, 1.0e+6, 1.0e+8]
+  convergence:
+    # Each method's error as its resolution grows, against the accurate discretization
+    # at `reference` (no error control); the P_z rules of (A12) at M = pz_M.
+    stiffness_ratio: [0.01, 1.0, 100.0]
+    d: 0.25
+    N_values: [5, 10, 20, 40, 80, 160, 320]
+    M_values: [1, 2, 4, 8]
+    pz_M: 4
+    accurate_steps: [2, 3, 4, 5, 6, 7, 8, 9, 10, 12, 14]
+    reference: {levels: 20, order: 18, coarse: 2}
+  stability:
+    stiffness_ratio: {lo: 1.0e-6, hi: 1.0e+6, n: 25}
+    h0_over_a: [0.01, 0.25, 1.0]
+    d: [0.0, 0.5, 0.999]
+    paper_N: 40
+    paper_M: 4
+    gauss_N: [10, 40, 160]
+    gauss_M: [1, 2, 4, 8, 16]
+    coarse_resolution: {levels: 4, order: 4}
+    reference: {levels: 20, order: 18, coarse: 2}
+  errata:
+    # The printed forms of Appendix A against the intended scheme (kernel I_a) at one
+    # point of the Fig. 4 scene; Delta = 1/(2N) tried at contact radius a; the end
+    # weights of (A12) at each N of pz_N.
+    stiffness_ratio: 1.0
+    d: 0.25
+    N: 40
+    M: 4
+    a: 2.0
+    pz_N: [10, 40, 160]
+  cost:
+    # Benchmark at one scene point: medians of repeats, single-threaded (OPENBLAS_NUM_THREADS=1);
+    # the time per point of a sweep over the Fig. 4 grid (normal.sweep.stiffness_ratio, scene.d), median
+    # of sweep_repeats.
+    stiffness_ratio: 1.0
+    d: 0.25
+    repeats: 5
+    cold_repeats: 3
+    accurate_steps: [3, 4, 5, 6, 7, 8, 10, 12]
+    paper_N: [10, 20, 40, 80, 160, 320]
+    paper_M: 4
+    generic_steps: [3, 4, 5, 6]
+    targets: [1.0e-8, 1.0e-6, 1.0e-4]
+    reference: {levels: 20, order: 18, coarse: 2}
+    sweep_repeats: 2
 tangential:
-  # Stage 5 sweep of the Fig. 4 scene (G1/G2 log grid), extreme ratios for the limits,
-  # solver resolution (empty: the defaults, verified against a second resolution).
-  ratios: {lo: 1.0e-3, hi: 1.0e+3, n: 25}
-  extreme_ratios: [1.0e-5, 1.0e-4, 1.0e+4, 1.0e+5]
-  resolution: {}
-tangential_coupling:
-  nu_values: [0.0, 0.01, 0.02, 0.05, 0.1, 0.2, 0.3, 0.4, 0.45, 0.49]
-  ratios: [0.1, 1.0, 10.0]
-  d_values: [0.0, 0.5]
-  fit_max_nu: 0.1
-  resolution: {}
-tangential_derivation:
-  # The derivation (12)-(37) checked at G1/G2 = ratio (solver resolution: empty for its
-  # defaults); Cerruti's solution by the force balance on hemispheres of hemisphere_radii,
-  # Mindlin's traction at r/a = mindlin_r; f_x of (29) by a trapezoidal rule of n_angle points.
-  ratio: 1.0
-  d_values: [0.0, 0.5]
-  rho_points: [0.0, 0.3, 0.7, 0.95]
-  phi_points: [0.0, 0.7853981633974483, 1.5707963267948966]
-  nu_points: [0.0, 0.2, 0.45]
-  resolution: {}
-  hemisphere_radii: [0.5, 2.0]
-  mindlin_r: [0.0, 0.3, 0.7, 0.95, 0.999]
-  n_angle: 512
-tangential_convergence:
-  cases:
-    - {ratio: 1.0e-3, h0_over_a: 0.01, d: 0.9, nu1: 0.45}
-    - {ratio: 1.0, h0_over_a: 0.25, d: 0.5, nu1: 0.2}
-  levels: [6, 10, 14, 18]
-  orders: [6, 9, 12]
-  fixed_order: 12
-  fixed_levels: 20
-  modes: [1, 2, 3, 4]
-  mesh_modes: 3
-  modes_reference: 6
-  reference: {levels: 26, order: 14}
-tangential_cost:
-  case: {ratio: 1.0, h0_over_a: 0.25, d: 0.5, nu1: 0.2}
-  resolutions: [[8, 8], [12, 10], [16, 10], [20, 12]]
-  repeats: 3
-  point_ratios: [0.001, 0.1, 1.0, 10.0, 1000.0]
-  reference: {levels: 26, order: 14}
-adequacy_map:
-  # The larger FEM map (target adequacy_map; not built by default).
-  h0: [0.01, 0.02, 0.05, 0.1, 0.25, 0.5]
-  nu2: [0.0, 0.1, 0.2, 0.3, 0.4, 0.45]
-  stiffness_ratio: [0.01, 0.1, 1.0, 10.0, 100.0]
-  d: [0.0, 0.25, 0.5]
-  grading: 0.35
-  L: 1000.0
+  sweep:
+    # Stage 5 sweep of the Fig. 4 scene (G1/G2 log grid), extreme ratios for the limits,
+    # solver resolution (empty: the defaults, verified against a second resolution).
+    stiffness_ratio: {lo: 1.0e-3, hi: 1.0e+3, n: 25}
+    extreme_stiffness_ratio: [1.0e-5, 1.0e-4, 1.0e+4, 1.0e+5]
+    resolution: {}
+  coupling:
+    nu1: [0.0, 0.01, 0.02, 0.05, 0.1, 0.2, 0.3, 0.4, 0.45, 0.49]
+    stiffness_ratio: [0.1, 1.0, 10.0]
+    d: [0.0, 0.5]
+    fit_max_nu: 0.1
+    resolution: {}
+  derivation:
+    # The derivation (12)-(37) checked at G1/G2 = stiffness_ratio (solver resolution: empty for its
+    # defaults); Cerruti's solution by the force balance on hemispheres of hemisphere_radii,
+    # Mindlin's traction at r/a = mindlin_r; f_x of (29) by a trapezoidal rule of n_angle points.
+    stiffness_ratio: 1.0
+    d: [0.0, 0.5]
+    rho_points: [0.0, 0.3, 0.7, 0.95]
+    phi_points: [0.0, 0.7853981633974483, 1.5707963267948966]
+    nu_points: [0.0, 0.2, 0.45]
+    resolution: {}
+    hemisphere_radii: [0.5, 2.0]
+    mindlin_r: [0.0, 0.3, 0.7, 0.95, 0.999]
+    n_angle: 512
+  convergence:
+    cases:
+      - {stiffness_ratio: 1.0e-3, h0_over_a: 0.01, d: 0.9, nu1: 0.45}
+      - {stiffness_ratio: 1.0, h0_over_a: 0.25, d: 0.5, nu1: 0.2}
+    levels: [6, 10, 14, 18]
+    orders: [6, 9, 12]
+    fixed_order: 12
+    fixed_levels: 20
+    modes: [1, 2, 3, 4]
+    mesh_modes: 3
+    modes_reference: 6
+    reference: {levels: 26, order: 14}
+  cost:
+    case: {stiffness_ratio: 1.0, h0_over_a: 0.25, d: 0.5, nu1: 0.2}
+    resolutions: [[8, 8], [12, 10], [16, 10], [20, 12]]
+    repeats: 3
+    point_stiffness_ratio: [0.001, 0.1, 1.0, 10.0, 1000.0]
+    reference: {levels: 26, order: 14}
+adequacy:
+  normal:
+    # FEM against the reduced model: sweep axes (ascending), thin-layer study,
+    # convergence point and levels, FEM resolution (mesh grading, truncation radius L/a).
+    h0_over_a: [0.02, 0.1, 0.25]
+    nu2: [0.0, 0.3, 0.45]
+    stiffness_ratio: [0.1, 1.0, 10.0]
+    d: [0.0, 0.5]
+    thin_h0_over_a: [0.01, 0.02, 0.05]
+    convergence_point: {h0_over_a: 0.1, nu2: 0.3, stiffness_ratio: 1.0, d: 0.25}
+    gradings: [0.125, 0.18, 0.25, 0.35, 0.5]
+    radii: [10.0, 30.0, 100.0, 300.0, 1000.0]
+    grading: 0.35
+    L: 1000.0
+    check_grading: 0.18
+    convergence_L_grading: 0.25
+  tangential:
+    # Mode-1 FEM against the reduced tangential model (10)-(14) and the closed form (43):
+    # sweep axes (ascending; the stiffness ratio is G1/G2) and the FEM resolution.
+    h0_over_a: [0.02, 0.1, 0.25]
+    nu2: [0.0, 0.3, 0.45]
+    stiffness_ratio: [0.1, 1.0, 10.0]
+    d: [0.0, 0.5]
+    grading: 0.18
+    L: 1000.0
+  cost:
+    point: {h0_over_a: 0.1, nu2: 0.3, stiffness_ratio: 1.0, d: 0.25}
+    grading: 0.35
+    target_grading: 0.18
+    L: 1000.0
+    repeats_closed: 200
+    repeats_reduced: 20
+    repeats_fem: 3
+  map:
+    # The larger FEM map (target adequacy_map; not built by default; h0_over_a: one job each).
+    h0_over_a: [0.01, 0.02, 0.05, 0.1, 0.25, 0.5]
+    nu2: [0.0, 0.1, 0.2, 0.3, 0.4, 0.45]
+    stiffness_ratio: [0.01, 0.1, 1.0, 10.0, 100.0]
+    d: [0.0, 0.25, 0.5]
+    grading: 0.35
+    L: 1000.0
+layer:
+  validation:
+    normal:
+      # The edge-aware layer model against FEM on held-out points drawn at random over the
+      # box (ranges as [low, high]; E1/M2 log-uniform), split into n_chunks jobs.
+      n_points: 40
+      seed: 14
+      h0_over_a_range: [0.01, 0.25]
+      nu2_range: [0.0, 0.45]
+      log10_ratio_range: [-2.0, 2.0]
+      d_range: [0.0, 0.9]
+      nu1_range: [0.0, 0.4]
+      fem_grading: 0.18
+      fem_L: 1000.0
+      modes: 4
+      lens_modes: 1
+      mode_study: [1, 2, 4, 6]
+      n_chunks: 4
+    tangential:
+      # The same for the tangential load against mode-1 FEM (log10_ratio_range: G1/G2).
+      n_points: 24
+      seed: 20261214
+      h0_over_a_range: [0.01, 0.25]
+      nu2_range: [0.0, 0.45]
+      log10_ratio_range: [-2.0, 2.0]
+      d_range: [0.0, 0.9]
+      nu1_range: [0.0, 0.4]
+      fem_grading: 0.18
+      fem_L: 1000.0
+      modes: 4
+      lens_modes: 1
+      mode_study: [1, 2, 4, 6]
+      n_chunks: 4
+  table:
+    # The layer model at closed-form cost (bindercontact.layer_interpolated): Chebyshev
+    # nodes per axis (h0/a, nu2 axis, log10 ratio, d, nu1) per problem, node solves split
+    # into n_chunks jobs, the table's bound = factor x the largest error on the
+    # calibration points (rounded up), the relative margin on the tabulated layer bound,
+    # the held-out validation's random points (per problem) and seed, and its benchmark:
+    # contacts per timed call of the tabulated law and the number of timed calls.
+    counts:
+      normal: {h0_over_a: 8, nu2: 8, log10_ratio: 15, d: 6, nu1: 5}
+      tangential: {h0_over_a: 7, nu2: 5, log10_ratio: 15, d: 6, nu1: 6}
+    n_chunks: 8
+    calibration_points: 1000
+    calibration_seed: 11
+    factor: 2.0
+    layer_margin: 0.25
+    n_points: 1000
+    seed: 2029
+    timed_contacts: 100000
+    timed_repeats: 5
+law:
+  envelope:
+    # Modelling-error envelope of the reduced models (nodes in h0/a, nu2, log10 ratio; max
+    # over the grids of d and nu1), its relative margin between nodes, and the validation's
+    # random points (per problem) and seed.
+    h0_over_a: [0.01, 0.025, 0.05, 0.1, 0.15, 0.2, 0.25]
+    nu2: [0.0, 0.15, 0.3, 0.4, 0.45]
+    log10_ratio: [-2.0, -1.5, -1.0, -0.5, 0.0, 0.5, 1.0, 1.5, 2.0]
+    d: [0.0, 0.45, 0.9]
+    nu1: [0.0, 0.4]
+    margin: 0.25
+    n_points: 150
+    seed: 2026
+  model_choice:
+    # The contact law that chooses its model: tolerances (the held-out check and the map),
+    # the map's grid (n_h0_over_a log-spaced h0/a, n_log10_ratio log-spaced E1/M2 or G1/G2, per nu2).
+    tolerances: [0.01, 0.05]
+    nu2: [0.0, 0.3, 0.45]
+    h0_over_a_range: [0.01, 0.25]
+    n_h0_over_a: 16
+    log10_ratio_range: [-2.0, 2.0]
+    n_log10_ratio: 17
+    d: 0.25
+    nu1: 0.2
 fastlaw:
   # The fast laws (bindercontact.interpolated, bindercontact.corrected). `tables` and
   # `corrected` are the settings the package data were built with and record (target
@@ -354,134 +364,102 @@ fastlaw:
     solver_points: {normal: 50, tangential: 10}
     reference: {normal: *normal_reference, tangential: *tangential_reference}
 dvorkin:
-  # Dvorkin's contact-cement law (rockphypy, open_petro_elastic) against the exact touching-grain
-  # model: moduli in GPa, the pack's critical porosity and coordination number, the (Lambda, alpha)
-  # map ({lo, hi, n}: log-spaced), the cement Poisson ratio of the map's library calls, and the
-  # confining pressures (MPa) of the Hertz-Mindlin check of the pack average.
-  grain: {K: 36.6, G: 45.0}
-  cements:
-    clay: {K: 21.0, G: 7.0}
-    calcite: {K: 76.8, G: 32.0}
-    quartz: {K: 36.6, G: 45.0}
-  critical_porosity: 0.4
-  coordination: 9.0
-  lambdas: {lo: 0.01, hi: 10.0, n: 13}
-  alphas: {lo: 0.02, hi: 0.6, n: 13}
-  sweep_cement_nu: 0.25
-  pressures: [1.0, 10.0, 30.0]
-dvorkin_touching:
-  # From the paper's film (d < 1) to touching grains at one cement radius a/R (grains, cements above).
-  alpha: 0.2
-  d: {lo: 0.01, hi: 1.0e+8, n: 21}
-dvorkin_verification:
-  # Evidence for the sphere-gap solvers; scenes in Dvorkin's variables (alpha = a/R, Lambda).
-  nu1: 0.2
-  ratios: [1.0e-3, 1.0, 1.0e+3]
-  d_values: [0.01, 0.5, 0.9]
-  h0_over_a: 0.25
-  scene: {alpha: 0.2, Lambda: 0.2}
-  h0_over_R: [1.0e-9, 1.0e-8, 1.0e-7, 1.0e-6, 1.0e-5]
-  second_points:
-    - {alpha: 0.1, Lambda: 0.1}
-    - {alpha: 0.3, Lambda: 0.3}
-    - {alpha: 0.3, Lambda: 1.0}
-  second: {normal_levels: 8, normal_order: 10, tangential_levels: 20, tangential_order: 12, tangential_interior: 8}
-  cases:
-    - {alpha: 0.6, Lambda: 0.01, h0_over_R: 0.0}
-    - {alpha: 0.02, Lambda: 10.0, h0_over_R: 0.0}
-    - {alpha: 0.3, Lambda: 0.1, h0_over_R: 4.5e-10}
-  levels: [8, 12, 16]
-  orders: [4, 6, 8, 10]
-  reference: {axis_levels: 22, rim_levels: 26, order: 12}
-  soft_ratios: [1.0e-5, 1.0e-4, 1.0e-3]
-  stiff_ratios: [1.0e+2, 1.0e+4, 1.0e+6]
-  axis_lambdas: [1.0, 10.0, 100.0, 1000.0, 10000.0]
-dem_packing:
-  # The DEM scene (stage dem): a seeded periodic packing (YADE), SI units. 2000 spheres
-  # (about 4 900 bridges): the laws' effects on the modulus moved by at most 0.6 points
-  # from 500 spheres, and the modulus's spread over the three axes halved (10 % to 5 %).
-  n: 2000
-  rel_fuzz: 0.3
-  seed: 1
-  r_mean: 1.0e-3
-  cloud_porosity: 0.75
-  young: 1.0e+9
-  density: 2600.0
-  stress: 1.0e+5
-  unbalanced: 1.0e-3
-  max_steps: 100000
-dem_bridges:
-  # Bridge rule (gaps and volume in units of the mean radius and mean particle volume)
-  # and the materials: quartz-like grains, a cement-like binder (Pa). A gap threshold
-  # of 0.15 and 2 % binder per bridge (most bridges wet out to d = d_max) keep every
-  # bridge at h0/a <= 0.25, inside the box where the reference (edge-aware) law was
-  # validated, with about 4.9 bridges per sphere.
-  min_gap: 0.01
-  gap_threshold: 0.15
-  binder_volume: 2.0e-2
-  d_max: 0.9
-  E1: 7.0e+10
-  nu1: 0.2
-  G2: 4.0e+9
-  nu2: 0.25
-  repeats: 5
-dem_loading:
-  # Uniaxial-strain loading along each axis in YADE, per law.
-  strain: -1.0e-4
-  ramp_steps: 200
-  check_interval: 100
-  unbalanced: 1.0e-4
-  max_steps: 60000
-  damping: 0.7
-  dt_safety: 0.5
-  density: 2600.0
-dem_cement:
-  # The cemented-sand scene (stage dem): the packing's grains touching, cement at each
-  # contact. Contacts: every pair closer than contact_threshold mean radii once the
-  # closest pair touches (0.15, the first scene's gap threshold, gives 4.6 contacts per
-  # grain; the largest gap treated as closed is then 0.15 mean radii, the median 0.05). Cement per contact in mean particle volumes (2e-3
-  # gives alpha = a/R of 0.23-0.35). Quartz grains (K = 36.6 GPa, G = 45 GPa:
-  # E1 = 95.8 GPa, nu1 = 0.064) and calcite cement (K = 70.2 GPa, G = 29 GPa:
-  # nu2 = 0.318), the minerals' moduli of Mavko, Mukerji & Dvorkin, The Rock Physics
-  # Handbook; Pa. The loading is dem_loading's, as for the first scene.
-  contact_threshold: 0.15
-  cement_volume: 2.0e-3
-  E1: 9.58e+10
-  nu1: 0.064
-  G2: 2.9e+10
-  nu2: 0.318
-  repeats: 5
-resources:
-  # What each heavy rule's cluster job asks for: runtime in minutes, memory in MB
-  # (measured here: each such job takes 2-40 s and under 1 GB; FEM jobs about 1 GB).
-  normal_sweep_chunk: {runtime: 10, mem_mb: 1000}
-  normal_convergence: {runtime: 10, mem_mb: 1000}
-  normal_stability: {runtime: 10, mem_mb: 1000}
-  normal_cost: {runtime: 15, mem_mb: 1000}
-  tangential_sweep_chunk: {runtime: 15, mem_mb: 1500}
-  tangential_coupling: {runtime: 15, mem_mb: 1500}
-  tangential_convergence: {runtime: 15, mem_mb: 1500}
-  tangential_cost: {runtime: 15, mem_mb: 1500}
-  adequacy_dataset: {runtime: 20, mem_mb: 2000}
-  adequacy_cost: {runtime: 10, mem_mb: 2000}
-  envelope: {runtime: 10, mem_mb: 2000}
-  model_choice: {runtime: 10, mem_mb: 2000}
-  layer_table_chunk: {runtime: 10, mem_mb: 2000}
-  layer_table: {runtime: 10, mem_mb: 2000}
-  adequacy_map_chunk: {runtime: 30, mem_mb: 2000}
-  adequacy_tangential: {runtime: 30, mem_mb: 3000}
-  adequacy_layer_chunk: {runtime: 20, mem_mb: 2000}
-  adequacy_layer_tangential_chunk: {runtime: 30, mem_mb: 3000}
-  # fastlaw: the tangential reference solves (up to 48 levels) peak near 2.7 GB, the
-  # benchmark of 10^6 contacts near 1.5 GB; the longest jobs took 2 minutes here, under load.
-  fastlaw_piece: {runtime: 15, mem_mb: 2000}
-  fastlaw_reference: {runtime: 30, mem_mb: 4000}
-  fastlaw_samples: {runtime: 15, mem_mb: 2000}
-  fastlaw_corrected: {runtime: 10, mem_mb: 2000}
-  fastlaw_validation: {runtime: 15, mem_mb: 4000}
-  fastlaw_cost: {runtime: 15, mem_mb: 2000}
-  dem_packing: {runtime: 10, mem_mb: 1000}
-  dem_bridges: {runtime: 20, mem_mb: 1000}
-  dem_loading: {runtime: 20, mem_mb: 1000}
-  dem_cement_bridges: {runtime: 20, mem_mb: 1000}
-  dem_cement_loading: {runtime: 20, mem_mb: 1000}
+  factors:
+    # Dvorkin's contact-cement law (rockphypy, open_petro_elastic) against the exact touching-grain
+    # model: moduli in GPa, the pack's critical porosity and coordination number, the (Lambda, alpha)
+    # map ({lo, hi, n}: log-spaced), the cement Poisson ratio of the map's library calls, and the
+    # confining pressures (MPa) of the Hertz-Mindlin check of the pack average.
+    grain: {K: 36.6, G: 45.0}
+    cements:
+      clay: {K: 21.0, G: 7.0}
+      calcite: {K: 76.8, G: 32.0}
+      quartz: {K: 36.6, G: 45.0}
+    critical_porosity: 0.4
+    coordination: 9.0
+    lambdas: {lo: 0.01, hi: 10.0, n: 13}
+    alphas: {lo: 0.02, hi: 0.6, n: 13}
+    sweep_cement_nu: 0.25
+    pressures: [1.0, 10.0, 30.0]
+  touching:
+    # From the paper's film (d < 1) to touching grains at one cement radius a/R (grain, cements: dvorkin.factors).
+    alpha: 0.2
+    d: {lo: 0.01, hi: 1.0e+8, n: 21}
+  verification:
+    # Evidence for the sphere-gap solvers; scenes in Dvorkin's variables (alpha = a/R, Lambda).
+    nu1: 0.2
+    stiffness_ratio: [1.0e-3, 1.0, 1.0e+3]
+    d: [0.01, 0.5, 0.9]
+    h0_over_a: 0.25
+    scene: {alpha: 0.2, Lambda: 0.2}
+    h0_over_R: [1.0e-9, 1.0e-8, 1.0e-7, 1.0e-6, 1.0e-5]
+    second_points:
+      - {alpha: 0.1, Lambda: 0.1}
+      - {alpha: 0.3, Lambda: 0.3}
+      - {alpha: 0.3, Lambda: 1.0}
+    second: {normal_levels: 8, normal_order: 10, tangential_levels: 20, tangential_order: 12, tangential_interior: 8}
+    cases:
+      - {alpha: 0.6, Lambda: 0.01, h0_over_R: 0.0}
+      - {alpha: 0.02, Lambda: 10.0, h0_over_R: 0.0}
+      - {alpha: 0.3, Lambda: 0.1, h0_over_R: 4.5e-10}
+    levels: [8, 12, 16]
+    orders: [4, 6, 8, 10]
+    reference: {axis_levels: 22, rim_levels: 26, order: 12}
+    low_stiffness_ratio: [1.0e-5, 1.0e-4, 1.0e-3]
+    high_stiffness_ratio: [1.0e+2, 1.0e+4, 1.0e+6]
+    axis_lambdas: [1.0, 10.0, 100.0, 1000.0, 10000.0]
+dem:
+  packing:
+    # The DEM scene (stage dem): a seeded periodic packing (YADE), SI units. 2000 spheres
+    # (about 4 900 bridges): the laws' effects on the modulus moved by at most 0.6 points
+    # from 500 spheres, and the modulus's spread over the three axes halved (10 % to 5 %).
+    n: 2000
+    rel_fuzz: 0.3
+    seed: 1
+    r_mean: 1.0e-3
+    cloud_porosity: 0.75
+    young: 1.0e+9
+    density: 2600.0
+    stress: 1.0e+5
+    unbalanced: 1.0e-3
+    max_steps: 100000
+  bridges:
+    # Bridge rule (gaps and volume in units of the mean radius and mean particle volume)
+    # and the materials: quartz-like grains, a cement-like binder (Pa). A gap threshold
+    # of 0.15 and 2 % binder per bridge (most bridges wet out to d = d_max) keep every
+    # bridge at h0/a <= 0.25, inside the box where the reference (edge-aware) law was
+    # validated, with about 4.9 bridges per sphere.
+    min_gap: 0.01
+    gap_threshold: 0.15
+    binder_volume: 2.0e-2
+    d_max: 0.9
+    E1: 7.0e+10
+    nu1: 0.2
+    G2: 4.0e+9
+    nu2: 0.25
+    repeats: 5
+  loading:
+    # Uniaxial-strain loading along each axis in YADE, per law.
+    strain: -1.0e-4
+    ramp_steps: 200
+    check_interval: 100
+    unbalanced: 1.0e-4
+    max_steps: 60000
+    damping: 0.7
+    dt_safety: 0.5
+    density: 2600.0
+  cement:
+    # The cemented-sand scene (stage dem): the packing's grains touching, cement at each
+    # contact. Contacts: every pair closer than contact_threshold mean radii once the
+    # closest pair touches (0.15, the first scene's gap threshold, gives 4.6 contacts per
+    # grain; the largest gap treated as closed is then 0.15 mean radii, the median 0.05). Cement per contact in mean particle volumes (2e-3
+    # gives alpha = a/R of 0.23-0.35). Quartz grains (K = 36.6 GPa, G = 45 GPa:
+    # E1 = 95.8 GPa, nu1 = 0.064) and calcite cement (K = 70.2 GPa, G = 29 GPa:
+    # nu2 = 0.318), the minerals' moduli of Mavko, Mukerji & Dvorkin, The Rock Physics
+    # Handbook; Pa. The loading is dem.loading's, as for the first scene.
+    contact_threshold: 0.15
+    cement_volume: 2.0e-3
+    E1: 9.58e+10
+    nu1: 0.064
+    G2: 2.9e+10
+    nu2: 0.318
+    repeats: 5

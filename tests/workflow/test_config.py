@@ -9,7 +9,7 @@ from bindercontact.replication.config import ConfigError, check_config
 
 from pipeline import ROOT
 
-SCHEMA = ROOT / "workflow" / "schemas" / "config.schema.yaml"
+SCHEMA = ROOT / "workflow" / "schemas"
 GOOD = yaml.safe_load((ROOT / "config" / "config.yaml").read_text())
 
 

@@ -8,8 +8,8 @@ from bindercontact.replication import claims, io
 from bindercontact.replication.stages import adequacy as sa
 
 TINY = dict(
-    h0=[0.05, 0.2], nu2=[0.0, 0.4], stiffness_ratio=[0.1, 10.0], d=[0.0],
-    h0_thin=[0.01, 0.02, 0.04], convergence_point=dict(h0=0.1, nu2=0.3, stiffness_ratio=1.0, d=0.25),
+    h0_over_a=[0.05, 0.2], nu2=[0.0, 0.4], stiffness_ratio=[0.1, 10.0], d=[0.0],
+    thin_h0_over_a=[0.01, 0.02, 0.04], convergence_point=dict(h0_over_a=0.1, nu2=0.3, stiffness_ratio=1.0, d=0.25),
     gradings=[0.35, 0.5], radii=[30.0, 100.0], grading=0.5, check_grading=0.35,
     nu1=0.2, L=1000.0, convergence_L_grading=0.25,
 )
@@ -92,8 +92,8 @@ def _synthetic_sweep(errors, fem_rel_error):
 
 
 def test_model_choice_serves_within_each_tolerance_and_costlier_for_tighter_ones():
-    ds = sa.model_choice_dataset(tolerances=(0.3, 0.01), nu2=[0.0, 0.45], h0_range=(0.01, 0.1), n_h0=2,
-                                 log10_ratio_range=(1.0, 2.0), n_ratio=2, d=0.25, nu1=0.2)
+    ds = sa.model_choice_dataset(tolerances=(0.3, 0.01), nu2=[0.0, 0.45], h0_over_a_range=(0.01, 0.1), n_h0_over_a=2,
+                                 log10_ratio_range=(1.0, 2.0), n_log10_ratio=2, d=0.25, nu1=0.2)
     assert ds.model_index.dims == ("problem", "tol", "nu2", "h0", "ratio")
     assert bool((ds.bound <= ds.tol).all())
     assert bool((ds.model_index.sel(tol=0.01) >= ds.model_index.sel(tol=0.3)).all())
@@ -108,7 +108,7 @@ def test_validity_domain_stops_at_the_first_failure():
 
 
 def test_cost_dataset_orders_the_models():
-    cost = sa.cost_dataset(dict(h0=0.1, nu2=0.3, stiffness_ratio=1.0, d=0.0), nu1=0.2, grading=0.5,
+    cost = sa.cost_dataset(dict(h0_over_a=0.1, nu2=0.3, stiffness_ratio=1.0, d=0.0), nu1=0.2, grading=0.5,
                            target_grading=0.5, L=1000.0, repeats_closed=5, repeats_reduced=2, repeats_fem=1)
     io.check_metadata(cost)
     s = cost.seconds_per_point.values

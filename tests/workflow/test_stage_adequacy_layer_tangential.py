@@ -6,7 +6,7 @@ import pytest
 from bindercontact.replication import claims, sweeps
 from bindercontact.replication.stages.adequacy import layer_tangential as lt
 
-BOX = dict(n_points=3, seed=5, h0_range=(0.01, 0.25), nu2_range=(0.0, 0.45), log10_ratio_range=(-2.0, 2.0),
+BOX = dict(n_points=3, seed=5, h0_over_a_range=(0.01, 0.25), nu2_range=(0.0, 0.45), log10_ratio_range=(-2.0, 2.0),
            d_range=(0.0, 0.9), nu1_range=(0.0, 0.4), fem_grading=0.35, fem_L=1000.0, modes=4, lens_modes=1,
            mode_study=(2, 4))
 
@@ -15,7 +15,7 @@ def test_chunks_gather_into_the_held_out_set_and_are_judged():
     parts = [lt.layer_tangential_validation_dataset(**BOX, chunk=c, n_chunks=2) for c in (1, 0)]
     ds = sweeps.gather(*parts, dim="point")
     assert list(ds.point.values) == [0, 1, 2]
-    drawn = lt.draw_points(3, 5, BOX["h0_range"], BOX["nu2_range"], BOX["log10_ratio_range"], BOX["d_range"],
+    drawn = lt.draw_points(3, 5, BOX["h0_over_a_range"], BOX["nu2_range"], BOX["log10_ratio_range"], BOX["d_range"],
                            BOX["nu1_range"])
     assert np.array_equal(ds.h0.values, drawn["h0"])
     for name, var in {**ds.data_vars, **ds.coords}.items():

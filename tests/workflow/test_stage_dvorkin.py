@@ -67,13 +67,13 @@ def test_touching_dataset_and_claims(tmp_path):
 
 def test_verification_dataset_and_claims(tmp_path):
     ds = V.verification_dataset(
-        nu1=0.2, ratios=[1.0], d_values=[0.5], h0_over_a=0.25, scene={"alpha": 0.2, "Lambda": 0.2},
+        nu1=0.2, stiffness_ratio=[1.0], d=[0.5], h0_over_a=0.25, scene={"alpha": 0.2, "Lambda": 0.2},
         h0_over_R=[1e-8, 1e-7], second_points=[{"alpha": 0.3, "Lambda": 0.3}],
         second={"normal_levels": 6, "normal_order": 8, "tangential_levels": 12, "tangential_order": 8,
                 "tangential_interior": 4},
         cases=[{"alpha": 0.3, "Lambda": 0.3, "h0_over_R": 0.0}], levels=[16], orders=[10],
-        reference={"axis_levels": 18, "rim_levels": 22, "order": 10}, soft_ratios=[1e-4, 1e-3],
-        stiff_ratios=[1e6], axis_lambdas=[10.0, 100.0, 1000.0])
+        reference={"axis_levels": 18, "rim_levels": 22, "order": 10}, low_stiffness_ratio=[1e-4, 1e-3],
+        high_stiffness_ratio=[1e6], axis_lambdas=[10.0, 100.0, 1000.0])
     ds, path = _roundtrip(ds, tmp_path, "verification")
     verdict = {r["id"]: r["verdict"]
                for r in claims.merge("dvorkin", V.judge_verification_claims(ds, path), "verification")}

@@ -16,15 +16,15 @@ REFERENCE = {"levels": 20, "order": 18, "coarse": 2}
 
 @pytest.fixture(scope="module")
 def sweep():
-    return sn.sweep_dataset(ratios=[0.1, 1.0, 10.0], d_values=(0.0, 0.5), methods_resolution=TINY_METHODS,
-                            extreme_ratios=(1e-7, 1e-5, 1e5, 1e7), **SCENE)
+    return sn.sweep_dataset(stiffness_ratio=[0.1, 1.0, 10.0], d=(0.0, 0.5), methods_resolution=TINY_METHODS,
+                            extreme_stiffness_ratio=(1e-7, 1e-5, 1e5, 1e7), **SCENE)
 
 
 @pytest.fixture(scope="module")
 def convergence():
     """The convergence study with the points the scheme claims read (data/claims/normal.yaml)."""
-    return sn.convergence_dataset(ratios=[0.01, 1.0], d=0.25, N_values=(10, 20, 40, 80, 160, 320), M_values=(4,),
-                                  pz_M=4, accurate_steps=(3, 5, 7), reference=REFERENCE, **SCENE)
+    return sn.convergence_dataset(stiffness_ratio=[0.01, 1.0], d=0.25, N_values=(10, 20, 40, 80, 160, 320),
+                                  M_values=(4,), pz_M=4, accurate_steps=(3, 5, 7), reference=REFERENCE, **SCENE)
 
 
 def _no_timings(ds):
@@ -85,14 +85,14 @@ def test_scheme_judge_reads_the_convergence_study(sweep, convergence):
 
 
 def test_scheme_judge_without_the_points_it_reads(sweep):
-    small = sn.convergence_dataset(ratios=[1.0], d=0.25, N_values=(10, 20), M_values=(1,), pz_M=1,
+    small = sn.convergence_dataset(stiffness_ratio=[1.0], d=0.25, N_values=(10, 20), M_values=(1,), pz_M=1,
                                    accurate_steps=(3, 5), reference=REFERENCE, **SCENE)
     records = claims.merge("normal", sn.judge_scheme_claims(sweep, small, "s.nc", "c.nc"), "scheme")
     assert {r["verdict"] for r in records} == {"cannot be checked"}
 
 
 def test_errata_dataset_and_claims(tmp_path):
-    ds = sn.errata_dataset(ratio=1.0, d=0.25, N=10, M=2, a=2.0, pz_N=(10, 20), **SCENE)
+    ds = sn.errata_dataset(stiffness_ratio=1.0, d=0.25, N=10, M=2, a=2.0, pz_N=(10, 20), **SCENE)
     io.check_metadata(ds)
     _no_timings(ds)
     assert (abs(ds.rel_change) > 1e-3).all() and (ds.rel_change_pz < 0).all()
@@ -117,7 +117,7 @@ def test_errata_variants_change_the_compliance():
 
 
 def test_convergence_dataset_tiny():
-    ds = sn.convergence_dataset(ratios=[1.0], d=0.25, N_values=(10, 20, 40), M_values=(1, 4), pz_M=4,
+    ds = sn.convergence_dataset(stiffness_ratio=[1.0], d=0.25, N_values=(10, 20, 40), M_values=(1, 4), pz_M=4,
                                 accurate_steps=(3, 5, 7), reference=REFERENCE, **SCENE)
     io.check_metadata(ds)
     _no_timings(ds)
@@ -131,7 +131,7 @@ def test_convergence_dataset_tiny():
 
 
 def test_stability_dataset_tiny():
-    ds = sn.stability_dataset(ratios=[1e-6, 1.0, 1e6], h0_values=(0.01,), d_values=(0.0, 0.999), nu1=0.2,
+    ds = sn.stability_dataset(stiffness_ratio=[1e-6, 1.0, 1e6], h0_over_a=(0.01,), d=(0.0, 0.999), nu1=0.2,
                               paper_N=10, paper_M=2, gauss_N=(10, 40), gauss_M=(1, 2),
                               coarse_resolution={"levels": 4, "order": 4}, reference=REFERENCE)
     io.check_metadata(ds)
@@ -146,9 +146,9 @@ def test_stability_dataset_tiny():
 
 
 def test_cost_dataset_tiny():
-    ds = sn.cost_dataset(ratio=1.0, d=0.25, repeats=1, cold_repeats=1, accurate_steps=(3, 6), paper_N=(10,),
+    ds = sn.cost_dataset(stiffness_ratio=1.0, d=0.25, repeats=1, cold_repeats=1, accurate_steps=(3, 6), paper_N=(10,),
                          paper_M=4, generic_steps=(3,), targets=(1e-6, 1e-4), reference=REFERENCE,
-                         sweep_ratios=[0.1, 1.0, 10.0], sweep_d=[0.0, 0.5], sweep_repeats=1, **SCENE)
+                         sweep_stiffness_ratio=[0.1, 1.0, 10.0], sweep_d=[0.0, 0.5], sweep_repeats=1, **SCENE)
     io.check_metadata(ds)
     assert ds.attrs["contains_timings"] == 1
     assert set(ds.family.values) >= {"accurate", "accurate (verified)", "paper", "paper-exact-kernel",
@@ -172,5 +172,5 @@ def test_ratio_grid_log_spacing():
 
 def test_sweep_requires_accurate():
     with pytest.raises(ValueError, match="accurate"):
-        sn.sweep_dataset(ratios=[1.0], d_values=[0.0], methods_resolution={"paper": {}}, extreme_ratios=[1e6],
-                         **SCENE)
+        sn.sweep_dataset(stiffness_ratio=[1.0], d=[0.0], methods_resolution={"paper": {}},
+                         extreme_stiffness_ratio=[1e6], **SCENE)

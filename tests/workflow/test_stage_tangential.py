@@ -20,8 +20,8 @@ def _roundtrip(ds, tmp_path, name):
 
 @pytest.fixture(scope="module")
 def sweep(tmp_path_factory):
-    ds = S.sweep_dataset(ratios=[1e-2, 1.0, 1e2], d_values=(0.0, 0.5), h0_over_a=0.25, nu1=0.2,
-                         extreme_ratios=(1e-5, 1e-4, 1e4, 1e5), resolution={})
+    ds = S.sweep_dataset(stiffness_ratio=[1e-2, 1.0, 1e2], d=(0.0, 0.5), h0_over_a=0.25, nu1=0.2,
+                         extreme_stiffness_ratio=(1e-5, 1e-4, 1e4, 1e5), resolution={})
     return _roundtrip(ds, tmp_path_factory.mktemp("sweep"), "sweep")
 
 
@@ -45,19 +45,19 @@ def test_sweep_dataset_and_claims(sweep):
 
 
 def test_coupling_dataset_and_claim(tmp_path):
-    ds = S.coupling_dataset(nu_values=(0.0, 0.02, 0.05, 0.3), ratios=(1.0,), d_values=(0.5,), h0_over_a=0.25,
+    ds = S.coupling_dataset(nu1=(0.0, 0.02, 0.05, 0.3), stiffness_ratio=(1.0,), d=(0.5,), h0_over_a=0.25,
                             fit_max_nu=0.05, resolution={})
     ds, path = _roundtrip(ds, tmp_path, "coupling")
     assert float(abs(ds.rel_diff.sel(nu1=0.0)).max()) < 1e-14  # the models coincide at nu1 = 0
     (record,) = claims.merge("tangential", S.judge_coupling_claims(ds, path), "coupling")
     assert record["verdict"] == ("reproduced" if abs(float(ds.exponent.max()) - 2) <= 0.1 else "not reproduced")
     with pytest.raises(ValueError, match="fit_max_nu"):
-        S.coupling_dataset(nu_values=(0.0, 0.2), ratios=(1.0,), d_values=(0.0,), h0_over_a=0.25, fit_max_nu=0.1,
+        S.coupling_dataset(nu1=(0.0, 0.2), stiffness_ratio=(1.0,), d=(0.0,), h0_over_a=0.25, fit_max_nu=0.1,
                            resolution={})
 
 
 def test_derivation_dataset_and_claims(tmp_path):
-    ds = S.derivation_dataset(ratio=1.0, h0_over_a=0.25, d_values=(0.5,), nu1=0.2, rho_points=(0.3, 0.9),
+    ds = S.derivation_dataset(stiffness_ratio=1.0, h0_over_a=0.25, d=(0.5,), nu1=0.2, rho_points=(0.3, 0.9),
                               phi_points=(0.0, 0.5 * np.pi), nu_points=(0.0, 0.3), resolution={},
                               hemisphere_radii=(0.5, 2.0), mindlin_r=(0.0, 0.5, 0.999), n_angle=512)
     ds, path = _roundtrip(ds, tmp_path, "derivation")
@@ -78,7 +78,7 @@ def test_fx_direct_limits():
 
 
 def test_convergence_and_cost_datasets(tmp_path):
-    case = {"ratio": 1.0, "h0_over_a": 0.25, "d": 0.5, "nu1": 0.2}
+    case = {"stiffness_ratio": 1.0, "h0_over_a": 0.25, "d": 0.5, "nu1": 0.2}
     ref = {"levels": 12, "order": 10}
     conv = S.convergence_dataset(cases=[case], levels=(4, 8), orders=(5, 8), fixed_order=8, fixed_levels=10,
                                  modes=(1, 2), mesh_modes=2, modes_reference=4, reference=ref)
@@ -86,7 +86,8 @@ def test_convergence_and_cost_datasets(tmp_path):
     assert not _timed_variables(conv)
     assert (conv.err_levels.isel(levels=1) < conv.err_levels.isel(levels=0)).all()
     assert (conv.err_modes.isel(modes=1) < conv.err_modes.isel(modes=0)).all()
-    cost = S.cost_dataset(case=case, resolutions=((4, 6), (6, 8)), repeats=1, point_ratios=[1.0], reference=ref)
+    cost = S.cost_dataset(case=case, resolutions=((4, 6), (6, 8)), repeats=1, point_stiffness_ratio=[1.0],
+                          reference=ref)
     cost, _ = _roundtrip(cost, tmp_path, "cost")
     assert cost.attrs["contains_timings"] == 1
     assert set(_timed_variables(cost)) == {"cold_time", "solve_time", "assembly_time", "point_time"}
@@ -101,7 +102,7 @@ def test_grids_and_cases_are_validated():
     conv = dict(levels=(4, 8), orders=(5, 8), fixed_order=8, fixed_levels=10, modes=(1, 2), mesh_modes=2,
                 modes_reference=4, reference={"levels": 12, "order": 10})
     with pytest.raises(ValueError, match="allowed keys"):
-        S.convergence_dataset(cases=[{"ratio": 1.0}], **conv)
+        S.convergence_dataset(cases=[{"stiffness_ratio": 1.0}], **conv)
     with pytest.raises(ValueError, match="modes_reference"):
-        S.convergence_dataset(cases=[{"ratio": 1.0, "h0_over_a": 0.25, "d": 0.5, "nu1": 0.2}],
+        S.convergence_dataset(cases=[{"stiffness_ratio": 1.0, "h0_over_a": 0.25, "d": 0.5, "nu1": 0.2}],
                               **(conv | {"modes_reference": 2}))

@@ -6,9 +6,7 @@ rule adequacy_dataset:
         nc=f"{RESULTS}/adequacy/adequacy.nc",
     params:
         builder="stages.adequacy:adequacy_dataset",
-        cfg=section("adequacy") | {"nu1": config["scene"]["nu1"]},
-    resources:
-        **rule_resources("adequacy_dataset"),
+        cfg=section("adequacy.normal") | {"nu1": config["scene"]["nu1"]},
     log:
         f"{LOGS}/adequacy_dataset.log",
     conda:
@@ -22,9 +20,7 @@ rule adequacy_tangential:
         nc=f"{RESULTS}/adequacy/tangential.nc",
     params:
         builder="stages.adequacy:tangential_adequacy_dataset",
-        cfg=section("adequacy_tangential") | {"nu1": config["scene"]["nu1"]},
-    resources:
-        **rule_resources("adequacy_tangential"),
+        cfg=section("adequacy.tangential") | {"nu1": config["scene"]["nu1"]},
     log:
         f"{LOGS}/adequacy_tangential.log",
     conda:
@@ -38,9 +34,7 @@ rule adequacy_layer_chunk:
         nc=f"{RESULTS}/adequacy/layer_chunks/layer_{{index}}.nc",
     params:
         builder="stages.adequacy:layer_validation_dataset",
-        cfg=lambda wildcards: section("adequacy_layer") | {"chunk": int(wildcards.index)},
-    resources:
-        **rule_resources("adequacy_layer_chunk"),
+        cfg=lambda wildcards: section("layer.validation.normal") | {"chunk": int(wildcards.index)},
     log:
         f"{LOGS}/adequacy_layer_chunk_{{index}}.log",
     conda:
@@ -53,13 +47,13 @@ rule adequacy_layer:
     input:
         expand(
             f"{RESULTS}/adequacy/layer_chunks/layer_{{index}}.nc",
-            index=range(config["adequacy_layer"]["n_chunks"]),
+            index=range(config["layer"]["validation"]["normal"]["n_chunks"]),
         ),
     output:
         nc=f"{RESULTS}/adequacy/layer.nc",
     params:
         dim="point",
-        cfg=section("adequacy_layer"),
+        cfg=section("layer.validation.normal"),
     log:
         f"{LOGS}/adequacy_layer.log",
     conda:
@@ -73,9 +67,7 @@ rule adequacy_layer_tangential_chunk:
         nc=f"{RESULTS}/adequacy/layer_tangential_chunks/layer_{{index}}.nc",
     params:
         builder="stages.adequacy:layer_tangential_validation_dataset",
-        cfg=lambda wildcards: section("adequacy_layer_tangential") | {"chunk": int(wildcards.index)},
-    resources:
-        **rule_resources("adequacy_layer_tangential_chunk"),
+        cfg=lambda wildcards: section("layer.validation.tangential") | {"chunk": int(wildcards.index)},
     log:
         f"{LOGS}/adequacy_layer_tangential_chunk_{{index}}.log",
     conda:
@@ -88,13 +80,13 @@ rule adequacy_layer_tangential:
     input:
         expand(
             f"{RESULTS}/adequacy/layer_tangential_chunks/layer_{{index}}.nc",
-            index=range(config["adequacy_layer_tangential"]["n_chunks"]),
+            index=range(config["layer"]["validation"]["tangential"]["n_chunks"]),
         ),
     output:
         nc=f"{RESULTS}/adequacy/layer_tangential.nc",
     params:
         dim="point",
-        cfg=section("adequacy_layer_tangential"),
+        cfg=section("layer.validation.tangential"),
     log:
         f"{LOGS}/adequacy_layer_tangential.log",
     conda:
@@ -108,9 +100,7 @@ rule adequacy_cost:
         nc=f"{RESULTS}/adequacy/cost.nc",
     params:
         builder="stages.adequacy:cost_dataset",
-        cfg=section("adequacy_cost") | {"nu1": config["scene"]["nu1"]},
-    resources:
-        **rule_resources("adequacy_cost"),
+        cfg=section("adequacy.cost") | {"nu1": config["scene"]["nu1"]},
     log:
         f"{LOGS}/adequacy_cost.log",
     conda:
@@ -133,9 +123,7 @@ rule envelope:
     params:
         builder="stages.adequacy:envelope_dataset",
         cfg=lambda wildcards: {"problem": wildcards.problem}
-        | {k: v for k, v in section("envelope").items() if k in ("h0", "nu2", "log10_ratio", "d", "nu1")},
-    resources:
-        **rule_resources("envelope"),
+        | {k: v for k, v in section("law.envelope").items() if k in ("h0_over_a", "nu2", "log10_ratio", "d", "nu1")},
     log:
         f"{LOGS}/envelope_{{problem}}.log",
     conda:
@@ -153,7 +141,7 @@ rule envelope_package_data:
         npz=f"{RESULTS}/adequacy/envelope/{{problem}}.npz",
     params:
         writer="stages.adequacy:write_envelope",
-        cfg={"margin": config["envelope"]["margin"]},
+        cfg={"margin": config["law"]["envelope"]["margin"]},
     log:
         f"{LOGS}/envelope_package_data_{{problem}}.log",
     conda:
@@ -177,7 +165,7 @@ rule envelope_validation:
         nc=f"{RESULTS}/adequacy/envelope_validation.nc",
     params:
         builder="stages.adequacy:envelope_validation_dataset",
-        cfg={k: config["envelope"][k] for k in ("n_points", "seed")},
+        cfg={k: config["law"]["envelope"][k] for k in ("n_points", "seed")},
     log:
         f"{LOGS}/envelope_validation.log",
     conda:
@@ -194,7 +182,7 @@ rule law_heldout:
         nc=f"{RESULTS}/adequacy/law_heldout.nc",
     params:
         builder="stages.adequacy:law_heldout_dataset",
-        cfg={"tolerances": config["model_choice"]["tolerances"]},
+        cfg={"tolerances": config["law"]["model_choice"]["tolerances"]},
     log:
         f"{LOGS}/law_heldout.log",
     conda:
@@ -208,9 +196,7 @@ rule model_choice:
         nc=f"{RESULTS}/adequacy/model_choice.nc",
     params:
         builder="stages.adequacy:model_choice_dataset",
-        cfg=section("model_choice"),
-    resources:
-        **rule_resources("model_choice"),
+        cfg=section("law.model_choice"),
     log:
         f"{LOGS}/model_choice.log",
     conda:
@@ -241,8 +227,6 @@ rule adequacy_map_chunk:
     params:
         builder="stages.adequacy:sweep_dataset",
         cfg=lambda wildcards: map_chunk_cfg(wildcards.index),
-    resources:
-        **rule_resources("adequacy_map_chunk"),
     log:
         f"{LOGS}/adequacy_map_chunk_{{index}}.log",
     conda:
@@ -255,13 +239,13 @@ rule adequacy_map:
     input:
         expand(
             f"{RESULTS}/adequacy/map_chunks/map_h{{index}}.nc",
-            index=range(len(config["adequacy_map"]["h0"])),
+            index=range(len(config["adequacy"]["map"]["h0_over_a"])),
         ),
     output:
         nc=f"{RESULTS}/adequacy/map.nc",
     params:
         dim="h0",
-        cfg=section("adequacy_map") | {"nu1": config["scene"]["nu1"]},
+        cfg=section("adequacy.map") | {"nu1": config["scene"]["nu1"]},
     log:
         f"{LOGS}/adequacy_map.log",
     conda:

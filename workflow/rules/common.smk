@@ -148,7 +148,7 @@ LAYER_TABLE_AXES = ("h0_over_a", "nu2", "log10_ratio", "d", "nu1")
 
 def layer_table_counts(problem):
     """Nodes per axis of ``problem``'s table, in the table's axis order."""
-    return [config["layer_table"]["counts"][problem][k] for k in LAYER_TABLE_AXES]
+    return [section("layer.table")["counts"][problem][k] for k in LAYER_TABLE_AXES]
 
 
 def package_file(*parts):
@@ -173,19 +173,15 @@ def claims_of(stage):
     return [f"{CLAIMS}/claims_{name}.json" for name, c in CLAIMS_TABLE.items() if c["stage"] == stage]
 
 
-def rule_resources(name):
-    """The cluster resources of a heavy rule (config section `resources`)."""
-    return config["resources"][name]
-
-
 def plot_style():
     """Figure-only settings: changing them reruns figure rules and nothing else."""
     return section("plot")
 
 
 def section(name):
-    """A config section with keys in sorted order, so that reordering keys in a
-    config file does not look like a change of parameters to Snakemake."""
+    """A config section, named by its dotted path (``"adequacy.map"``), with keys in
+    sorted order, so that reordering keys in a config file does not look like a change
+    of parameters to Snakemake."""
 
     def ordered(value):
         if isinstance(value, dict):
@@ -194,11 +190,14 @@ def section(name):
             return [ordered(v) for v in value]
         return value
 
-    return ordered(config[name])
+    node = config
+    for key in name.split("."):
+        node = node[key]
+    return ordered(node)
 
 
 def scene():
-    """The Fig. 4 scene's h0/a and nu1, which stages 4-6 and the adequacy stage share."""
+    """The Fig. 4 scene's h0/a and nu1, which normal, tangential and adequacy share."""
     return {"h0_over_a": config["scene"]["h0_over_a"], "nu1": config["scene"]["nu1"]}
 
 
@@ -209,13 +208,13 @@ def scene_params(name):
 
 def sweep_chunk_cfg(name, index):
     """One chunk of a stage's Fig. 4 sweep: the stage's sweep settings at one value of d."""
-    return section(name) | scene() | {"d_values": [config["scene"]["d"][int(index)]]}
+    return section(name) | scene() | {"d": [config["scene"]["d"][int(index)]]}
 
 
 def map_chunk_cfg(index):
     """One chunk of the larger FEM map: one value of h0/a."""
-    cfg = section("adequacy_map") | {"nu1": config["scene"]["nu1"]}
-    return cfg | {"h0": [cfg["h0"][int(index)]]}
+    cfg = section("adequacy.map") | {"nu1": config["scene"]["nu1"]}
+    return cfg | {"h0_over_a": [cfg["h0_over_a"][int(index)]]}
 
 
 # fastlaw: the result folders, the table layouts and the jobs of the full table rebuild.

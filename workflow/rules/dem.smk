@@ -13,9 +13,7 @@ rule dem_packing:
         nc=f"{RESULTS}/dem/packing.nc",
     params:
         builder="stages.dem:packing_dataset",
-        cfg=section("dem_packing"),
-    resources:
-        **rule_resources("dem_packing"),
+        cfg=section("dem.packing"),
     log:
         f"{LOGS}/dem_packing.log",
     conda:
@@ -31,9 +29,7 @@ rule dem_bridges:
         nc=f"{RESULTS}/dem/bridges.nc",
     params:
         builder="stages.dem:bridges_dataset",
-        cfg=section("dem_bridges"),
-    resources:
-        **rule_resources("dem_bridges"),
+        cfg=section("dem.bridges"),
     log:
         f"{LOGS}/dem_bridges.log",
     conda:
@@ -52,9 +48,7 @@ rule dem_loading:
         law="|".join(DEM_LAWS),
     params:
         builder="stages.dem:loading_dataset",
-        cfg=lambda wildcards: section("dem_loading") | {"law": wildcards.law},
-    resources:
-        **rule_resources("dem_loading"),
+        cfg=lambda wildcards: section("dem.loading") | {"law": wildcards.law},
     log:
         f"{LOGS}/dem_loading_{{law}}.log",
     conda:
@@ -81,7 +75,7 @@ rule dem_moduli:
 
 
 # The cemented-sand scene: the same packing with its grains touching, cement at each
-# contact, loaded as the first scene (dem_loading's settings).
+# contact, loaded as the first scene (dem.loading's settings).
 rule dem_cement_bridges:
     input:
         rules.dem_packing.output.nc,
@@ -89,9 +83,7 @@ rule dem_cement_bridges:
         nc=f"{RESULTS}/dem/cement/bridges.nc",
     params:
         builder="stages.dem:cement_bridges_dataset",
-        cfg=section("dem_cement"),
-    resources:
-        **rule_resources("dem_cement_bridges"),
+        cfg=section("dem.cement"),
     log:
         f"{LOGS}/dem_cement_bridges.log",
     conda:
@@ -110,9 +102,7 @@ rule dem_cement_loading:
         law="|".join(DEM_CEMENT_LAWS),
     params:
         builder="stages.dem:loading_dataset",
-        cfg=lambda wildcards: section("dem_loading") | {"law": wildcards.law},
-    resources:
-        **rule_resources("dem_cement_loading"),
+        cfg=lambda wildcards: section("dem.loading") | {"law": wildcards.law},
     log:
         f"{LOGS}/dem_cement_loading_{{law}}.log",
     conda:

@@ -7,7 +7,7 @@ rule dvorkin_factors:
         nc=f"{RESULTS}/dvorkin/factors.nc",
     params:
         builder="stages.dvorkin:factors_dataset",
-        cfg=section("dvorkin"),
+        cfg=section("dvorkin.factors"),
     log:
         f"{LOGS}/dvorkin_factors.log",
     conda:
@@ -21,7 +21,7 @@ rule dvorkin_touching:
         nc=f"{RESULTS}/dvorkin/touching.nc",
     params:
         builder="stages.dvorkin:touching_dataset",
-        cfg=section("dvorkin_touching") | {k: section("dvorkin")[k] for k in ("grain", "cements")},
+        cfg=section("dvorkin.touching") | {k: section("dvorkin.factors")[k] for k in ("grain", "cements")},
     log:
         f"{LOGS}/dvorkin_touching.log",
     conda:
@@ -35,7 +35,7 @@ rule dvorkin_verification:
         nc=f"{RESULTS}/dvorkin/verification.nc",
     params:
         builder="stages.dvorkin_verification:verification_dataset",
-        cfg=section("dvorkin_verification"),
+        cfg=section("dvorkin.verification"),
     log:
         f"{LOGS}/dvorkin_verification.log",
     conda:

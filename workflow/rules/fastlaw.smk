@@ -20,8 +20,6 @@ rule fastlaw_piece:
     params:
         builder="stages.fastlaw:piece_dataset",
         cfg=lambda wildcards: fastlaw_piece_cfg(wildcards.problem, wildcards.index),
-    resources:
-        **rule_resources("fastlaw_piece"),
     log:
         f"{LOGS}/fastlaw_piece_{{problem}}_{{index}}.log",
     conda:
@@ -38,8 +36,6 @@ rule fastlaw_samples:
     params:
         builder="stages.fastlaw:samples_dataset",
         cfg=lambda wildcards: fastlaw_samples_cfg(wildcards.problem),
-    resources:
-        **rule_resources("fastlaw_samples"),
     log:
         f"{LOGS}/fastlaw_samples_{{problem}}.log",
     conda:
@@ -71,8 +67,6 @@ rule fastlaw_validation:
     params:
         builder="stages.fastlaw:validation_dataset",
         cfg=section("fastlaw")["validation"],
-    resources:
-        **rule_resources("fastlaw_validation"),
     log:
         f"{LOGS}/fastlaw_validation.log",
     conda:
@@ -87,8 +81,6 @@ rule fastlaw_cost:
     params:
         builder="stages.fastlaw:cost_dataset",
         cfg=section("fastlaw")["cost"],
-    resources:
-        **rule_resources("fastlaw_cost"),
     log:
         f"{LOGS}/fastlaw_cost.log",
     conda:
@@ -119,8 +111,6 @@ rule fastlaw_reference:
     params:
         builder="stages.fastlaw:reference_dataset",
         cfg=lambda wildcards: fastlaw_reference_cfg(wildcards.problem, wildcards.vset, wildcards.chunk),
-    resources:
-        **rule_resources("fastlaw_reference"),
     log:
         f"{LOGS}/fastlaw_reference_{{problem}}_{{vset}}_{{chunk}}.log",
     conda:
@@ -159,8 +149,6 @@ rule fastlaw_corrected:
     params:
         writer="stages.fastlaw:write_corrected",
         cfg=section("fastlaw")["corrected"],
-    resources:
-        **rule_resources("fastlaw_corrected"),
     log:
         f"{LOGS}/fastlaw_corrected.log",
     conda:

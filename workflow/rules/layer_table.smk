@@ -13,9 +13,7 @@ rule layer_table_chunk:
     params:
         builder="stages.adequacy:layer_table_chunk_dataset",
         cfg=lambda wildcards: {"problem": wildcards.problem, "counts": layer_table_counts(wildcards.problem),
-                               "chunk": int(wildcards.chunk), "n_chunks": config["layer_table"]["n_chunks"]},
-    resources:
-        **rule_resources("layer_table_chunk"),
+                               "chunk": int(wildcards.chunk), "n_chunks": config["layer"]["table"]["n_chunks"]},
     log:
         f"{LOGS}/layer_table_chunk_{{problem}}_{{chunk}}.log",
     conda:
@@ -29,14 +27,12 @@ rule layer_table_file:
         problem="normal|tangential",
     input:
         lambda wildcards: expand(f"{LAYER_TABLE}/nodes/{wildcards.problem}_{{chunk}}.nc",
-                                 chunk=range(config["layer_table"]["n_chunks"])),
+                                 chunk=range(config["layer"]["table"]["n_chunks"])),
     output:
         npz=f"{LAYER_TABLE}/{{problem}}.npz",
     params:
         writer="stages.adequacy:write_layer_table",
-        cfg={k: config["layer_table"][k] for k in ("calibration_points", "calibration_seed", "factor", "layer_margin")},
-    resources:
-        **rule_resources("layer_table"),
+        cfg={k: config["layer"]["table"][k] for k in ("calibration_points", "calibration_seed", "factor", "layer_margin")},
     log:
         f"{LOGS}/layer_table_file_{{problem}}.log",
     conda:
@@ -52,15 +48,13 @@ rule layer_tables:
 
 rule layer_table_validation:
     input:
-        [expand(f"{LAYER_TABLE}/nodes/{problem}_{{chunk}}.nc", chunk=range(config["layer_table"]["n_chunks"]))
+        [expand(f"{LAYER_TABLE}/nodes/{problem}_{{chunk}}.nc", chunk=range(config["layer"]["table"]["n_chunks"]))
          for problem in ("normal", "tangential")],
     output:
         nc=f"{RESULTS}/adequacy/layer_table_validation.nc",
     params:
         builder="stages.adequacy:layer_table_validation_dataset",
-        cfg={k: config["layer_table"][k] for k in ("n_points", "seed", "timed_contacts", "timed_repeats")},
-    resources:
-        **rule_resources("layer_table"),
+        cfg={k: config["layer"]["table"][k] for k in ("n_points", "seed", "timed_contacts", "timed_repeats")},
     log:
         f"{LOGS}/layer_table_validation.log",
     conda:

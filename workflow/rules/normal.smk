@@ -6,9 +6,7 @@ rule normal_sweep_chunk:
         nc=f"{RESULTS}/normal/chunks/sweep_d{{index}}.nc",
     params:
         builder="stages.normal:sweep_dataset",
-        cfg=lambda wildcards: sweep_chunk_cfg("normal", wildcards.index),
-    resources:
-        **rule_resources("normal_sweep_chunk"),
+        cfg=lambda wildcards: sweep_chunk_cfg("normal.sweep", wildcards.index),
     log:
         f"{LOGS}/normal_sweep_chunk_{{index}}.log",
     conda:
@@ -27,7 +25,7 @@ rule normal_sweep:
         nc=f"{RESULTS}/normal/sweep.nc",
     params:
         dim="d",
-        cfg={"scene": section("scene"), "normal": section("normal")},
+        cfg={"scene": section("scene"), "sweep": section("normal.sweep")},
     log:
         f"{LOGS}/normal_sweep.log",
     conda:
@@ -41,9 +39,7 @@ rule normal_convergence:
         nc=f"{RESULTS}/normal/convergence.nc",
     params:
         builder="stages.normal:convergence_dataset",
-        cfg=scene_params("normal_convergence"),
-    resources:
-        **rule_resources("normal_convergence"),
+        cfg=scene_params("normal.convergence"),
     log:
         f"{LOGS}/normal_convergence.log",
     conda:
@@ -57,9 +53,7 @@ rule normal_stability:
         nc=f"{RESULTS}/normal/stability.nc",
     params:
         builder="stages.normal:stability_dataset",
-        cfg=section("normal_stability") | {"nu1": config["scene"]["nu1"]},
-    resources:
-        **rule_resources("normal_stability"),
+        cfg=section("normal.stability") | {"nu1": config["scene"]["nu1"]},
     log:
         f"{LOGS}/normal_stability.log",
     conda:
@@ -74,7 +68,7 @@ rule normal_errata:
         nc=f"{RESULTS}/normal/errata.nc",
     params:
         builder="stages.normal:errata_dataset",
-        cfg=scene_params("normal_errata"),
+        cfg=scene_params("normal.errata"),
     log:
         f"{LOGS}/normal_errata.log",
     conda:
@@ -83,17 +77,15 @@ rule normal_errata:
         "../scripts/dataset.py"
 
 
-# The benchmark also times a sweep over the Fig. 4 grid (normal.ratios, scene.d).
+# The benchmark also times a sweep over the Fig. 4 grid (normal.sweep.stiffness_ratio, scene.d).
 rule normal_cost:
     output:
         nc=f"{RESULTS}/normal/cost.nc",
     params:
-        cfg=scene_params("normal_cost") | {
-            "sweep_ratios": section("normal")["ratios"],
+        cfg=scene_params("normal.cost") | {
+            "sweep_stiffness_ratio": section("normal.sweep")["stiffness_ratio"],
             "sweep_d": config["scene"]["d"],
         },
-    resources:
-        **rule_resources("normal_cost"),
     log:
         f"{LOGS}/normal_cost.log",
     conda:

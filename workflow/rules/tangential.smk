@@ -6,9 +6,7 @@ rule tangential_sweep_chunk:
         nc=f"{RESULTS}/tangential/chunks/sweep_d{{index}}.nc",
     params:
         builder="stages.tangential:sweep_dataset",
-        cfg=lambda wildcards: sweep_chunk_cfg("tangential", wildcards.index),
-    resources:
-        **rule_resources("tangential_sweep_chunk"),
+        cfg=lambda wildcards: sweep_chunk_cfg("tangential.sweep", wildcards.index),
     log:
         f"{LOGS}/tangential_sweep_chunk_{{index}}.log",
     conda:
@@ -27,7 +25,7 @@ rule tangential_sweep:
         nc=f"{RESULTS}/tangential/sweep.nc",
     params:
         dim="d",
-        cfg={"scene": section("scene"), "tangential": section("tangential")},
+        cfg={"scene": section("scene"), "sweep": section("tangential.sweep")},
     log:
         f"{LOGS}/tangential_sweep.log",
     conda:
@@ -41,9 +39,7 @@ rule tangential_coupling:
         nc=f"{RESULTS}/tangential/coupling.nc",
     params:
         builder="stages.tangential:coupling_dataset",
-        cfg=section("tangential_coupling") | {"h0_over_a": config["scene"]["h0_over_a"]},
-    resources:
-        **rule_resources("tangential_coupling"),
+        cfg=section("tangential.coupling") | {"h0_over_a": config["scene"]["h0_over_a"]},
     log:
         f"{LOGS}/tangential_coupling.log",
     conda:
@@ -57,7 +53,7 @@ rule tangential_derivation:
         nc=f"{RESULTS}/tangential/derivation.nc",
     params:
         builder="stages.tangential:derivation_dataset",
-        cfg=scene_params("tangential_derivation"),
+        cfg=scene_params("tangential.derivation"),
     log:
         f"{LOGS}/tangential_derivation.log",
     conda:
@@ -71,9 +67,7 @@ rule tangential_convergence:
         nc=f"{RESULTS}/tangential/convergence.nc",
     params:
         builder="stages.tangential:convergence_dataset",
-        cfg=section("tangential_convergence"),
-    resources:
-        **rule_resources("tangential_convergence"),
+        cfg=section("tangential.convergence"),
     log:
         f"{LOGS}/tangential_convergence.log",
     conda:
@@ -87,9 +81,7 @@ rule tangential_cost:
         nc=f"{RESULTS}/tangential/cost.nc",
     params:
         builder="stages.tangential:cost_dataset",
-        cfg=section("tangential_cost"),
-    resources:
-        **rule_resources("tangential_cost"),
+        cfg=section("tangential.cost"),
     log:
         f"{LOGS}/tangential_cost.log",
     conda:

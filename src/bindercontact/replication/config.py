@@ -1,9 +1,11 @@
 """Validation of the workflow configuration, with messages a user can act on.
 
-The schema (``workflow/schemas/config.schema.yaml``) fixes types, ranges and allowed
-keys; :func:`check_config` applies it and the checks a JSON schema cannot express
-(grids sorted, ranges non-empty). Every problem is reported with the key, the value
-and what is allowed, all at once, before any job runs.
+The schema fixes types, ranges and allowed keys: one file per top-level section
+(``workflow/schemas/<section>.schema.yaml``) and the definitions they share
+(``definitions.schema.yaml``), joined by :func:`load_schema`. :func:`check_config` applies
+it and the checks a JSON schema cannot express (grids sorted, ranges non-empty). Every
+problem is reported with the key, the value and what is allowed, all at once, before any
+job runs.
 """
 
 from __future__ import annotations
@@ -60,9 +62,45 @@ def _grid_problems(cfg, path="") -> list[str]:
     return out
 
 
-def check_config(config: dict, schema_path: str | Path) -> dict:
-    """Validate ``config``; raise :class:`ConfigError` listing every problem found."""
-    schema = yaml.safe_load(Path(schema_path).read_text(encoding="utf-8"))
+#: The file of the definitions that the section schemas share.
+DEFINITIONS = "definitions.schema.yaml"
+_SUFFIX = ".schema.yaml"
+
+
+def load_schema(schema_dir: str | Path) -> dict:
+    """One JSON schema (draft 7) of the whole config from the folder of section schemas:
+    each ``<section>.schema.yaml`` describes the config section ``<section>`` (every
+    section is required, no other is allowed); the ``definitions`` of every file,
+    :data:`DEFINITIONS` included, are joined at the top, where ``#/definitions/<name>``
+    resolves. A definition given by two files is an error."""
+    folder = Path(schema_dir)
+    shared = yaml.safe_load((folder / DEFINITIONS).read_text(encoding="utf-8"))
+    definitions = dict(shared.get("definitions", {}))
+    sections = {}
+    for path in sorted(folder.glob(f"*{_SUFFIX}")):
+        if path.name == DEFINITIONS:
+            continue
+        schema = yaml.safe_load(path.read_text(encoding="utf-8"))
+        for name, definition in schema.pop("definitions", {}).items():
+            if name in definitions:
+                raise ValueError(f"{path.name}: definition {name!r} is already given (allowed: one file a name)")
+            definitions[name] = definition
+        sections[path.name[: -len(_SUFFIX)]] = schema
+    return {
+        "$schema": "http://json-schema.org/draft-07/schema#",
+        "description": "Configuration of the bindercontact replication workflow.",
+        "type": "object",
+        "additionalProperties": False,
+        "required": list(sections),
+        "properties": sections,
+        "definitions": definitions,
+    }
+
+
+def check_config(config: dict, schema_dir: str | Path) -> dict:
+    """Validate ``config`` against the section schemas in ``schema_dir``
+    (:func:`load_schema`); raise :class:`ConfigError` listing every problem found."""
+    schema = load_schema(schema_dir)
     validator = jsonschema.Draft7Validator(schema)
     errors = sorted(validator.iter_errors(config), key=lambda e: list(map(str, e.absolute_path)))
     problems = [_describe(e) for e in errors]

@@ -23,3 +23,39 @@ slurm-status-command: squeue
 # grows by 10 s after each poll that finds no job finished, up to 180 s. The jobs here
 # are short and each dependent job waits for the poll that sees its inputs finished.
 slurm-init-seconds-before-status-checks: 10
+# What each heavy rule's cluster job asks for, beyond default-resources: runtime in
+# minutes, memory in MB (measured here: each such job takes 2-40 s and under 1 GB; FEM
+# jobs about 1 GB; the fastlaw tangential reference solves, up to 48 levels, peak near
+# 2.7 GB, its benchmark of 10^6 contacts near 1.5 GB; the longest jobs took 2 minutes
+# here, under load). Rules not listed get default-resources.
+set-resources:
+  normal_sweep_chunk: {runtime: 10, mem_mb: 1000}
+  normal_convergence: {runtime: 10, mem_mb: 1000}
+  normal_stability: {runtime: 10, mem_mb: 1000}
+  normal_cost: {runtime: 15, mem_mb: 1000}
+  tangential_sweep_chunk: {runtime: 15, mem_mb: 1500}
+  tangential_coupling: {runtime: 15, mem_mb: 1500}
+  tangential_convergence: {runtime: 15, mem_mb: 1500}
+  tangential_cost: {runtime: 15, mem_mb: 1500}
+  adequacy_dataset: {runtime: 20, mem_mb: 2000}
+  adequacy_cost: {runtime: 10, mem_mb: 2000}
+  envelope: {runtime: 10, mem_mb: 2000}
+  model_choice: {runtime: 10, mem_mb: 2000}
+  layer_table_chunk: {runtime: 10, mem_mb: 2000}
+  layer_table_file: {runtime: 10, mem_mb: 2000}
+  layer_table_validation: {runtime: 10, mem_mb: 2000}
+  adequacy_map_chunk: {runtime: 30, mem_mb: 2000}
+  adequacy_tangential: {runtime: 30, mem_mb: 3000}
+  adequacy_layer_chunk: {runtime: 20, mem_mb: 2000}
+  adequacy_layer_tangential_chunk: {runtime: 30, mem_mb: 3000}
+  fastlaw_piece: {runtime: 15, mem_mb: 2000}
+  fastlaw_reference: {runtime: 30, mem_mb: 4000}
+  fastlaw_samples: {runtime: 15, mem_mb: 2000}
+  fastlaw_corrected: {runtime: 10, mem_mb: 2000}
+  fastlaw_validation: {runtime: 15, mem_mb: 4000}
+  fastlaw_cost: {runtime: 15, mem_mb: 2000}
+  dem_packing: {runtime: 10, mem_mb: 1000}
+  dem_bridges: {runtime: 20, mem_mb: 1000}
+  dem_loading: {runtime: 20, mem_mb: 1000}
+  dem_cement_bridges: {runtime: 20, mem_mb: 1000}
+  dem_cement_loading: {runtime: 20, mem_mb: 1000}

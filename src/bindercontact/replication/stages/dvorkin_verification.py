@@ -37,8 +37,8 @@ def _compliance(problem, Lambda, alpha, h0, nu1, gap="sphere", resolution=None, 
 
 def verification_dataset(
     nu1,
-    ratios,
-    d_values,
+    stiffness_ratio,
+    d,
     h0_over_a,
     scene,
     h0_over_R,
@@ -48,11 +48,16 @@ def verification_dataset(
     levels,
     orders,
     reference,
-    soft_ratios,
-    stiff_ratios,
+    low_stiffness_ratio,
+    high_stiffness_ratio,
     axis_lambdas,
 ) -> xr.Dataset:
-    """Every check of the solvers at the configured points (see the module docstring)."""
+    """Every check of the solvers at the configured points (see the module docstring).
+
+    ``stiffness_ratio`` (M1/M2) and ``d``: the grid of the eq. (7) comparison;
+    ``low_stiffness_ratio``: M1/M2 as the binder stiffens (touching grains);
+    ``high_stiffness_ratio``: M1/M2 as the particle stiffens (d = 10)."""
+    ratios, d_values = stiffness_ratio, d
     n_p = len(PROBLEMS)
     eq7 = np.empty((n_p, len(d_values), len(ratios)))
     for j, d in enumerate(d_values):
@@ -113,14 +118,14 @@ def verification_dataset(
     C2 = [cf.particle_compliance_normal, cf.particle_compliance_tangential]  # at M1 = M1/M2, M2 = 1
     rigid_bond = np.array(
         [
-            [_compliance_ratio(p, r, a, 0.0, nu1) / float(C2[i](r, nu1, a)) - 1.0 for r in soft_ratios]
+            [_compliance_ratio(p, r, a, 0.0, nu1) / float(C2[i](r, nu1, a)) - 1.0 for r in low_stiffness_ratio]
             for i, p in enumerate(PROBLEMS)
         ]
     )
     h0 = a * a / (2.0 * 10.0)  # d = a^2/(2 R h0) = 10
     C1 = spheres.rigid_particle_compliance(1.0, 1.0, a, h0)
     rigid_particle = (
-        np.array([[_compliance_ratio(p, r, a, h0, nu1) / C1 for r in stiff_ratios] for p in PROBLEMS]) - 1.0
+        np.array([[_compliance_ratio(p, r, a, h0, nu1) / C1 for r in high_stiffness_ratio] for p in PROBLEMS]) - 1.0
     )
     q0, excess = _axis(axis_lambdas, nu1)
     one = {"units": "1"}
@@ -178,8 +183,8 @@ def verification_dataset(
                 "convergence case",
             ),
             step=([f"levels {s['axis_levels']}/{s['rim_levels']}, order {s['order']}" for s in steps], "resolution"),
-            soft_ratio=(np.asarray(soft_ratios, float), "M1/M2, binder stiffening"),
-            stiff_ratio=(np.asarray(stiff_ratios, float), "M1/M2, particle stiffening"),
+            soft_ratio=(np.asarray(low_stiffness_ratio, float), "M1/M2, binder stiffening"),
+            stiff_ratio=(np.asarray(high_stiffness_ratio, float), "M1/M2, particle stiffening"),
             axis_lambda=(np.asarray(axis_lambdas, float), "lam = pi E1 a/(2 R (1 - nu1^2) E2)"),
         ),
         attrs={

@@ -30,13 +30,13 @@ _TOL = {**_ONE, "long_name": "relative tolerance rtol asked of the law"}
 _MODEL = {**_ONE, "long_name": "model, cheapest first"}
 
 
-def envelope_dataset(problem, h0, nu2, log10_ratio, d, nu1) -> xr.Dataset:
+def envelope_dataset(problem, h0_over_a, nu2, log10_ratio, d, nu1) -> xr.Dataset:
     """Node values of ``problem``'s envelope (:func:`bindercontact.envelope.node_values`) over
-    the nodes ``h0``, ``nu2``, ``log10_ratio``, maximized over the grids ``d`` and ``nu1``."""
-    v = envelope.node_values(problem, h0, nu2, log10_ratio, d, nu1)
+    the nodes ``h0_over_a``, ``nu2``, ``log10_ratio``, maximized over the grids ``d`` and ``nu1``."""
+    v = envelope.node_values(problem, h0_over_a, nu2, log10_ratio, d, nu1)
     return xr.Dataset(
         {"values": (_AXES, v, {**_ONE, "long_name": "max |C_reduced/C_layer - 1| + layer bound"})},
-        coords={"h0": ("h0", np.asarray(h0, float), {"units": "a", "long_name": "h0/a"}),
+        coords={"h0": ("h0", np.asarray(h0_over_a, float), {"units": "a", "long_name": "h0/a"}),
                 "nu2": ("nu2", np.asarray(nu2, float), {**_ONE, "long_name": "binder Poisson ratio"}),
                 "log10_ratio": ("log10_ratio", np.asarray(log10_ratio, float),
                                 {**_ONE, "long_name": "log10 E1/M2 (normal) or G1/G2 (tangential)"})},
@@ -144,17 +144,18 @@ def law_heldout_dataset(held_normal, held_tangential, tolerances) -> xr.Dataset:
                       attrs={"title": "The chosen contact law on held-out FEM points"})
 
 
-def model_choice_dataset(tolerances, nu2, h0_range, n_h0, log10_ratio_range, n_ratio, d, nu1) -> xr.Dataset:
+def model_choice_dataset(tolerances, nu2, h0_over_a_range, n_h0_over_a, log10_ratio_range, n_log10_ratio, d,
+                         nu1) -> xr.Dataset:
     """The model that serves each point of a dense grid, its bound, and the cost a contact.
 
-    Grid: ``n_h0`` log-spaced h0/a over ``h0_range``, ``n_ratio`` log-spaced E1/M2
+    Grid: ``n_h0_over_a`` log-spaced h0/a over ``h0_over_a_range``, ``n_log10_ratio`` log-spaced E1/M2
     (normal) or G1/G2 (tangential) over ``10**log10_ratio_range``, each of ``nu2``, at
     ``d`` and ``nu1``; G2 = 1, a = 1. ``seconds_per_contact``: wall time of the law's
     call over the grid divided by its size (single thread; not reproducible bit for bit).
     """
     tol = np.asarray(tolerances, float)
-    h0 = np.geomspace(*h0_range, int(n_h0))
-    ratio = np.logspace(*log10_ratio_range, int(n_ratio))
+    h0 = np.geomspace(*h0_over_a_range, int(n_h0_over_a))
+    ratio = np.logspace(*log10_ratio_range, int(n_log10_ratio))
     N, H, R = np.meshgrid(np.asarray(nu2, float), h0, ratio, indexing="ij")
     dims = ("problem", "tol", "nu2", "h0", "ratio")
     model = np.zeros((2, tol.size) + N.shape, int)

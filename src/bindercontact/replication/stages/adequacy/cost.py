@@ -18,7 +18,7 @@ def cost_dataset(point, nu1, grading, target_grading, L, repeats_closed, repeats
                  repeats_fem) -> xr.Dataset:
     """Seconds per point of each model (median of repeats) at one joint.
 
-    ``point``: dict with ``h0, nu2, stiffness_ratio, d``; ``repeats_*``: timed repeats
+    ``point``: dict with ``h0_over_a, nu2, stiffness_ratio, d``; ``repeats_*``: timed repeats
     of the closed form, the reduced model and each FEM variant. FEM is timed with its error
     estimate at the sweep's ``grading`` for a new geometry (mesh, assembly and two
     solves) and for a cached one (two solves: a sweep over moduli on one geometry),
@@ -29,7 +29,7 @@ def cost_dataset(point, nu1, grading, target_grading, L, repeats_closed, repeats
     """
     M2, _ = binder_moduli(1.0, point["nu2"])
     E1 = point["stiffness_ratio"] * M2
-    h0, nu2, d = point["h0"], point["nu2"], point["d"]
+    h0, nu2, d = point["h0_over_a"], point["nu2"], point["d"]
     t0 = time.perf_counter()
     normal.compliance(E1, nu1, M2, h0, d)
     first_call = time.perf_counter() - t0

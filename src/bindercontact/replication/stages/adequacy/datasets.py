@@ -43,14 +43,14 @@ def _reduced_models(E1, nu1, M2, Y2, h0, d):
     ])
 
 
-def sweep_dataset(h0, nu2, stiffness_ratio, d, nu1, grading, L) -> xr.Dataset:
+def sweep_dataset(h0_over_a, nu2, stiffness_ratio, d, nu1, grading, L) -> xr.Dataset:
     """FEM against the reduced models over the (h0/a, nu2, E1/M2, d) grid.
 
     a = 1, G2 = 1; E1 = ratio * M2(nu2). Each FEM point is solved at ``grading`` and
     at ``grading * sqrt(2)``; the relative difference is its error estimate
     (:func:`bindercontact.fem.normal_compliance_with_error`).
     """
-    H, N, K, D = sweep_grid(h0, nu2, stiffness_ratio, d)
+    H, N, K, D = sweep_grid(h0_over_a, nu2, stiffness_ratio, d)
     M2, Y2 = binder_moduli(1.0, N)
     E1 = K * M2
     C_fem, C_err = fem.normal_compliance_with_error(E1, nu1, 1.0, N, H, D, grading=grading, L=L)
@@ -58,7 +58,8 @@ def sweep_dataset(h0, nu2, stiffness_ratio, d, nu1, grading, L) -> xr.Dataset:
     C1 = cf.binder_compliance_normal(M2, H, D, a=1.0)
     C2 = cf.particle_compliance_normal(E1, nu1, a=1.0)
     return fem_sweep_dataset(
-        {"h0": h0, "nu2": nu2, "stiffness_ratio": stiffness_ratio, "d": d}, C_fem, C_err, C_model, COMPARED, C1, C2,
+        {"h0": h0_over_a, "nu2": nu2, "stiffness_ratio": stiffness_ratio, "d": d}, C_fem, C_err, C_model, COMPARED,
+        C1, C2,
         names={"fem": "normal compliance delta/P by FEM", "model": "normal compliance by the model",
                "share": "C1z/(C1z + C2z), binder's share",
                "ratio": "E1/M2: particle Young's over binder constrained modulus"},
@@ -67,7 +68,7 @@ def sweep_dataset(h0, nu2, stiffness_ratio, d, nu1, grading, L) -> xr.Dataset:
         extra={})
 
 
-def thin_layer_dataset(nu2, h0_thin, nu1, grading, L) -> xr.Dataset:
+def thin_layer_dataset(nu2, thin_h0_over_a, nu1, grading, L) -> xr.Dataset:
     """Rigid particle (binder alone) by FEM: C/C1z - 1 with E2 = M2 and with E2 = Young's.
 
     ``nu1`` does not matter for a rigid particle; ``grading``, ``L``: the FEM
@@ -76,7 +77,7 @@ def thin_layer_dataset(nu2, h0_thin, nu1, grading, L) -> xr.Dataset:
     for E2 = Young's).
     """
     nu2 = np.asarray(nu2, float)
-    h0_thin = np.asarray(h0_thin, float)
+    h0_thin = np.asarray(thin_h0_over_a, float)
     N, H = np.meshgrid(nu2, h0_thin, indexing="ij")
     C, err = fem.normal_compliance_with_error(np.inf, nu1, 1.0, N, H, 0.0, grading=grading, L=L)
     M2, Y2 = binder_moduli(1.0, N)
@@ -126,10 +127,10 @@ def punch_dataset(nu1, grading, L) -> xr.Dataset:
 def convergence_dataset(point, gradings, radii, L, L_grading) -> xr.Dataset:
     """FEM compliance of one joint over mesh gradings (at radius ``L``) and over L (at ``L_grading``).
 
-    ``point``: dict with ``h0, nu2, stiffness_ratio, d, nu1`` (a = 1, G2 = 1).
+    ``point``: dict with ``h0_over_a, nu2, stiffness_ratio, d, nu1`` (a = 1, G2 = 1).
     """
     M2, _ = binder_moduli(1.0, point["nu2"])
-    args = (point["stiffness_ratio"] * M2, point["nu1"], 1.0, point["nu2"], point["h0"], point["d"])
+    args = (point["stiffness_ratio"] * M2, point["nu1"], 1.0, point["nu2"], point["h0_over_a"], point["d"])
     by_grading = np.array([fem.normal_compliance(*args, grading=g, L=L) for g in gradings])
     by_L = np.array([fem.normal_compliance(*args, grading=L_grading, L=r) for r in radii])
     return xr.Dataset(
@@ -146,13 +147,13 @@ def convergence_dataset(point, gradings, radii, L, L_grading) -> xr.Dataset:
     )
 
 
-def adequacy_dataset(h0, nu2, stiffness_ratio, d, h0_thin, convergence_point, gradings, radii,
+def adequacy_dataset(h0_over_a, nu2, stiffness_ratio, d, thin_h0_over_a, convergence_point, gradings, radii,
                      convergence_L_grading, nu1, grading, L, check_grading) -> xr.Dataset:
     """The default adequacy stage: sweep, thin-layer limit, punch checks and convergence.
 
-    ``h0, nu2, stiffness_ratio, d``: the sweep's axes (h0/a, binder Poisson ratio,
-    E1/M2, shape parameter), ascending; ``h0_thin``: the thin-layer study's h0/a (its
-    nu2 are the sweep's); ``convergence_point``: dict of ``h0, nu2, stiffness_ratio,
+    ``h0_over_a, nu2, stiffness_ratio, d``: the sweep's axes (h0/a, binder Poisson ratio,
+    E1/M2, shape parameter), ascending; ``thin_h0_over_a``: the thin-layer study's h0/a (its
+    nu2 are the sweep's); ``convergence_point``: dict of ``h0_over_a, nu2, stiffness_ratio,
     d`` for the convergence study over ``gradings`` (at radius ``L``) and ``radii`` L/a
     (at ``convergence_L_grading``);
     ``nu1``: the particle's Poisson ratio. ``grading`` and ``L`` set the FEM
@@ -161,8 +162,8 @@ def adequacy_dataset(h0, nu2, stiffness_ratio, d, h0_thin, convergence_point, gr
     the convergence study shows how conservative it is.
     """
     parts = [
-        sweep_dataset(h0, nu2, stiffness_ratio, d, nu1, grading, L),
-        thin_layer_dataset(nu2, h0_thin, nu1, grading, L),
+        sweep_dataset(h0_over_a, nu2, stiffness_ratio, d, nu1, grading, L),
+        thin_layer_dataset(nu2, thin_h0_over_a, nu1, grading, L),
         punch_dataset(nu1, check_grading, L),
         convergence_dataset({"nu1": nu1, **convergence_point}, gradings, radii, L, convergence_L_grading),
     ]

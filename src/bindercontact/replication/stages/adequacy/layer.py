@@ -26,18 +26,18 @@ _ONE = {"units": "1"}
 _C_UNITS = {"units": "1/(a G2)"}
 
 
-def draw_points(n_points, seed, h0_range, nu2_range, log10_ratio_range, d_range, nu1_range) -> dict:
+def draw_points(n_points, seed, h0_over_a_range, nu2_range, log10_ratio_range, d_range, nu1_range) -> dict:
     """``n_points`` joints uniform over the box (log-uniform in E1/M2), from ``seed``."""
     rng = np.random.default_rng(seed)
 
     def uniform(bounds):
         return rng.uniform(float(bounds[0]), float(bounds[1]), n_points)
 
-    return {"h0": uniform(h0_range), "nu2": uniform(nu2_range), "stiffness_ratio": 10.0 ** uniform(log10_ratio_range),
-            "d": uniform(d_range), "nu1": uniform(nu1_range)}
+    return {"h0": uniform(h0_over_a_range), "nu2": uniform(nu2_range),
+            "stiffness_ratio": 10.0 ** uniform(log10_ratio_range), "d": uniform(d_range), "nu1": uniform(nu1_range)}
 
 
-def layer_validation_dataset(n_points, seed, h0_range, nu2_range, log10_ratio_range, d_range, nu1_range,
+def layer_validation_dataset(n_points, seed, h0_over_a_range, nu2_range, log10_ratio_range, d_range, nu1_range,
                              fem_grading, fem_L, modes, lens_modes, mode_study, chunk, n_chunks) -> xr.Dataset:
     """The held-out comparison of the layer model with FEM (module docstring).
 
@@ -52,7 +52,7 @@ def layer_validation_dataset(n_points, seed, h0_range, nu2_range, log10_ratio_ra
     """
     if not 0 <= chunk < n_chunks:
         raise ValueError(f"chunk={chunk!r} is out of range (allowed: 0 <= chunk < n_chunks = {n_chunks})")
-    p = draw_points(n_points, seed, h0_range, nu2_range, log10_ratio_range, d_range, nu1_range)
+    p = draw_points(n_points, seed, h0_over_a_range, nu2_range, log10_ratio_range, d_range, nu1_range)
     index = np.arange(n_points)[chunk::n_chunks]
     p = {k: np.asarray(v)[index] for k, v in p.items()}
     M2 = moduli.constrained_modulus(1.0, p["nu2"])
@@ -68,9 +68,9 @@ def layer_validation_dataset(n_points, seed, h0_range, nu2_range, log10_ratio_ra
         names={"load": "normal", "compliance": "delta/P", "fem": "FEM", "reduced": "reduced model (7) with E2 = M2",
                "ratio": "E1/M2: particle Young's over binder constrained modulus",
                "title": "Edge-aware layer model against FEM on held-out points"},
-        config={"seed": seed, "h0_range": h0_range, "nu2_range": nu2_range, "log10_ratio_range": log10_ratio_range,
-                "d_range": d_range, "nu1_range": nu1_range, "fem_grading": fem_grading, "fem_L": fem_L,
-                "modes": modes, "lens_modes": lens_modes},
+        config={"seed": seed, "h0_over_a_range": h0_over_a_range, "nu2_range": nu2_range,
+                "log10_ratio_range": log10_ratio_range, "d_range": d_range, "nu1_range": nu1_range,
+                "fem_grading": fem_grading, "fem_L": fem_L, "modes": modes, "lens_modes": lens_modes},
         extra={})
 
 
@@ -93,7 +93,7 @@ def layer_comparison_dataset(box, index, mode_study, C_fem, C_fem_err, C, est, s
     box_names = {"h0": ("a", "binder thickness on the axis h0/a"), "nu2": ("1", "binder Poisson ratio"),
                  "stiffness_ratio": ("1", names["ratio"]), "d": ("1", "shape parameter d of eq. (1)"),
                  "nu1": ("1", "particle Poisson ratio")}
-    ranges = ("h0_range", "nu2_range", "log10_ratio_range", "d_range", "nu1_range")
+    ranges = ("h0_over_a_range", "nu2_range", "log10_ratio_range", "d_range", "nu1_range")
     return xr.Dataset(
         {
             "C_fem": (point, C_fem, {**_C_UNITS, "long_name": f"{load} compliance {names['compliance']} by "

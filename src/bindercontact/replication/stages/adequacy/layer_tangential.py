@@ -31,8 +31,8 @@ _C_UNITS = {"units": "1/(a G2)"}
 _BOX = ("h0", "nu2", "stiffness_ratio", "d", "nu1")
 
 
-def layer_tangential_validation_dataset(n_points, seed, h0_range, nu2_range, log10_ratio_range, d_range, nu1_range,
-                                        fem_grading, fem_L, modes, lens_modes, mode_study, chunk,
+def layer_tangential_validation_dataset(n_points, seed, h0_over_a_range, nu2_range, log10_ratio_range, d_range,
+                                        nu1_range, fem_grading, fem_L, modes, lens_modes, mode_study, chunk,
                                         n_chunks) -> xr.Dataset:
     """One chunk of the held-out comparison of the tangential layer model with FEM (module docstring).
 
@@ -45,7 +45,7 @@ def layer_tangential_validation_dataset(n_points, seed, h0_range, nu2_range, log
     """
     if not 0 <= int(chunk) < int(n_chunks):
         raise ValueError(f"chunk={chunk!r} is out of range (allowed: 0 <= chunk < n_chunks = {n_chunks!r})")
-    p = draw_points(n_points, seed, h0_range, nu2_range, log10_ratio_range, d_range, nu1_range)
+    p = draw_points(n_points, seed, h0_over_a_range, nu2_range, log10_ratio_range, d_range, nu1_range)
     idx = np.array_split(np.arange(n_points), int(n_chunks))[int(chunk)]
     p = {k: v[idx] for k, v in p.items()}
     args = (p["stiffness_ratio"], p["nu1"], 1.0, p["nu2"], p["h0"], p["d"])
@@ -60,7 +60,7 @@ def layer_tangential_validation_dataset(n_points, seed, h0_range, nu2_range, log
                "reduced": "reduced vector model (10)-(14)",
                "ratio": "G1/G2: particle over binder shear modulus",
                "title": "Edge-aware tangential layer model against mode-1 FEM on held-out points"},
-        config={"seed": seed, "n_points": int(n_points), "h0_range": h0_range, "nu2_range": nu2_range,
+        config={"seed": seed, "n_points": int(n_points), "h0_over_a_range": h0_over_a_range, "nu2_range": nu2_range,
                 "log10_ratio_range": log10_ratio_range, "d_range": d_range, "nu1_range": nu1_range,
                 "fem_grading": fem_grading, "fem_L": fem_L, "modes": modes, "lens_modes": lens_modes},
         extra={"lever_arm": (("point",), p["h0"] * (1.0 + p["d"]), {"units": "a", "long_name": "h(a)/a"})})

@@ -35,16 +35,16 @@ from bindercontact.replication.stages.adequacy.common import listing as _listing
 COMPARED = ("reduced vector model (10)-(14)", "closed form (43)")
 
 
-def tangential_adequacy_dataset(h0, nu2, stiffness_ratio, d, nu1, grading, L) -> xr.Dataset:
+def tangential_adequacy_dataset(h0_over_a, nu2, stiffness_ratio, d, nu1, grading, L) -> xr.Dataset:
     """FEM against the reduced tangential models over the (h0/a, nu2, G1/G2, d) grid.
 
-    ``h0``, ``nu2``, ``stiffness_ratio`` (G1/G2), ``d``: the sweep's axes, ascending;
+    ``h0_over_a``, ``nu2``, ``stiffness_ratio`` (G1/G2), ``d``: the sweep's axes, ascending;
     ``nu1``: the particle's Poisson ratio; ``grading``, ``L``: the FEM's mesh grading and
     truncation radius (units of a). a = 1, G2 = 1. Each FEM point is solved at
     ``grading`` and at ``grading * sqrt(2)``; the relative difference is its error
     estimate (:func:`bindercontact.fem.tangential_compliance_with_error`).
     """
-    H, N, K, D = sweep_grid(h0, nu2, stiffness_ratio, d)
+    H, N, K, D = sweep_grid(h0_over_a, nu2, stiffness_ratio, d)
     C_fem, C_err = fem.tangential_compliance_with_error(K, nu1, 1.0, N, H, D, grading=grading, L=L)
     C_model = np.stack([
         np.broadcast_to(tangential.compliance(K[:, :1], nu1, 1.0, H[:, :1], D[:, :1]), H.shape),
@@ -53,7 +53,8 @@ def tangential_adequacy_dataset(h0, nu2, stiffness_ratio, d, nu1, grading, L) ->
     C1 = cf.binder_compliance_tangential(1.0, H, D, a=1.0)
     C2 = cf.particle_compliance_tangential(K, nu1, a=1.0)
     return fem_sweep_dataset(
-        {"h0": h0, "nu2": nu2, "stiffness_ratio": stiffness_ratio, "d": d}, C_fem, C_err, C_model, COMPARED, C1, C2,
+        {"h0": h0_over_a, "nu2": nu2, "stiffness_ratio": stiffness_ratio, "d": d}, C_fem, C_err, C_model, COMPARED,
+        C1, C2,
         names={"fem": "tangential compliance delta_x/T by mode-1 FEM", "model": "tangential compliance by the model",
                "share": "C1x/(C1x + C2x), binder's share", "ratio": "G1/G2: particle over binder shear modulus"},
         attrs={"nu1": nu1, "G2": 1.0, "a": 1.0, "fem_grading": grading, "fem_L": L,

@@ -13,7 +13,7 @@ from bindercontact.replication.sweeps import coords as _coords
 from bindercontact.replication.sweeps import ratio_grid
 
 
-def convergence_dataset(ratios, d: float, h0_over_a: float, nu1: float, N_values, M_values, pz_M: int,
+def convergence_dataset(stiffness_ratio, d: float, h0_over_a: float, nu1: float, N_values, M_values, pz_M: int,
                         accurate_steps, reference: dict) -> xr.Dataset:
     """Error against the reference of every method as its resolution grows.
 
@@ -25,7 +25,7 @@ def convergence_dataset(ratios, d: float, h0_over_a: float, nu1: float, N_values
     order, coarse). Observed orders log2(|e_N|/|e_2N|) are given on the N grid (NaN at
     the last N). Units a = 1, E2 = 1.
     """
-    ratios = ratio_grid(ratios)
+    ratios = ratio_grid(stiffness_ratio)
     N = np.asarray(N_values, dtype=int)
     Ms = np.asarray(M_values, dtype=int)
     h0 = float(h0_over_a)

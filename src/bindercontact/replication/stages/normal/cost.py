@@ -15,9 +15,9 @@ from bindercontact.replication.sweeps import ratio_grid
 from bindercontact.timing import median_seconds
 
 
-def cost_dataset(ratio: float, d: float, h0_over_a: float, nu1: float, repeats: int, cold_repeats: int,
+def cost_dataset(stiffness_ratio: float, d: float, h0_over_a: float, nu1: float, repeats: int, cold_repeats: int,
                  accurate_steps, paper_N, paper_M: int, generic_steps, targets, reference: dict,
-                 sweep_ratios, sweep_d, sweep_repeats: int) -> xr.Dataset:
+                 sweep_stiffness_ratio, sweep_d, sweep_repeats: int) -> xr.Dataset:
     """Error against wall time for every method and resolution at one scene point.
 
     ``time_first``: a cold call (operator assembled, then one solve), median of
@@ -29,12 +29,12 @@ def cost_dataset(ratio: float, d: float, h0_over_a: float, nu1: float, repeats: 
     and the closed forms. Errors are against the accurate discretization at
     ``reference``. ``time_to_target`` is the least time of a family's runs whose error
     is at most the target (NaN: never reached). ``sweep_time_per_point``: the verified
-    accurate C over the (``sweep_ratios``, ``sweep_d``) grid, median of
+    accurate C over the (``sweep_stiffness_ratio``, ``sweep_d``) grid, median of
     ``sweep_repeats``, per point. Run single-threaded (OPENBLAS_NUM_THREADS=1); the
     file holds timings and is excluded from reproducibility comparisons
     (``contains_timings = 1``). Units a = 1, E2 = 1.
     """
-    h0 = float(h0_over_a)
+    ratio, h0 = float(stiffness_ratio), float(h0_over_a)
     args = (ratio, nu1, 1.0, h0, d)
     ref = float(reference_compliance(ratio, nu1, h0, d, reference))
     runs = []  # (family, label, unknowns, C, time_first, time_per_point)
@@ -88,7 +88,7 @@ def cost_dataset(ratio: float, d: float, h0_over_a: float, nu1: float, repeats: 
 
     to_first, to_point = best_time(t_first), best_time(t_point)
     i_acc, i_gen = families.index("accurate"), families.index("nystrom-quad")
-    R = ratio_grid(sweep_ratios)
+    R = ratio_grid(sweep_stiffness_ratio)
     dgrid = np.asarray(sweep_d, dtype=float)[:, None]
     sweep_t = median_seconds(lambda: nm.compliance(R[None, :], nu1, 1.0, h0, dgrid), sweep_repeats)
     sweep_t /= dgrid.size * R.size

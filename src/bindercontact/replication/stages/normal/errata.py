@@ -35,18 +35,18 @@ def appendix_a_variant(ratio, nu1, h0, d, N: int, M: int, variant: str, a: float
     return float((1.0 - nu1**2) / (2.0 * np.pi**2 * a * ratio * (moment @ q)))
 
 
-def errata_dataset(ratio: float, d: float, h0_over_a: float, nu1: float, N: int, M: int, a: float,
+def errata_dataset(stiffness_ratio: float, d: float, h0_over_a: float, nu1: float, N: int, M: int, a: float,
                    pz_N) -> xr.Dataset:
     """C of the intended Appendix A scheme and of each printed form, and their relative changes.
 
-    At one scene point (``ratio`` = E1/E2, ``d``, ``h0_over_a``, ``nu1``; kernel I_a,
+    At one scene point (``stiffness_ratio`` = E1/E2, ``d``, ``h0_over_a``, ``nu1``; kernel I_a,
     ``N`` intervals, 2 ``M`` Gauss points each): (A9) without rho and (A11)'s column
     sums at contact radius 1; Delta = 1/(2N) literally at contact radius ``a`` (the
     same h0), against the intended scheme at that radius; (A12)'s printed end weights
     at each N of ``pz_N``. Lengths in units of the scene's contact radius (a = 1),
     E2 = 1.
     """
-    h0 = float(h0_over_a)
+    ratio, h0 = float(stiffness_ratio), float(h0_over_a)
     radius = {"no-rho": 1.0, "literal-delta": float(a), "column-sums": 1.0}
 
     def run(variant, n, radius_):

@@ -14,9 +14,9 @@ from bindercontact.replication.sweeps import coords as _coords
 from bindercontact.replication.sweeps import ratio_grid
 
 
-def stability_dataset(ratios, h0_values, d_values, nu1: float, paper_N: int, paper_M: int, gauss_N, gauss_M,
+def stability_dataset(stiffness_ratio, h0_over_a, d, nu1: float, paper_N: int, paper_M: int, gauss_N, gauss_M,
                       coarse_resolution: dict, reference: dict) -> xr.Dataset:
-    """Extreme scenes: E1/E2 over ``ratios``, thin binders ``h0_values``, d up to 1.
+    """Extreme scenes: E1/E2 over ``stiffness_ratio``, thin binders ``h0_over_a``, ``d`` up to 1.
 
     Per point: the binder parameter eps and the number eps N of uniform intervals
     across the edge layer (below ~1 the uniform scheme is pre-asymptotic); relative
@@ -28,9 +28,9 @@ def stability_dataset(ratios, h0_values, d_values, nu1: float, paper_N: int, pap
     with the log singularity at a node: the error of the discrete operator on p = 1
     against 4 E(x) (exact). Units a = 1, E2 = 1.
     """
-    ratios = ratio_grid(ratios)
-    h0s = np.asarray(h0_values, dtype=float)
-    ds_ = np.asarray(d_values, dtype=float)
+    ratios = ratio_grid(stiffness_ratio)
+    h0s = np.asarray(h0_over_a, dtype=float)
+    ds_ = np.asarray(d, dtype=float)
     coarse = dict(coarse_resolution)
     shape = (h0s.size, ds_.size, ratios.size)
     H, D, R = np.meshgrid(h0s, ds_, ratios, indexing="ij")

@@ -16,19 +16,19 @@ from bindercontact.replication.sweeps import coords as _coords
 from bindercontact.replication.sweeps import ratio_grid
 
 
-def sweep_dataset(ratios, d_values, h0_over_a: float, nu1: float, methods_resolution: dict,
-                  extreme_ratios) -> xr.Dataset:
+def sweep_dataset(stiffness_ratio, d, h0_over_a: float, nu1: float, methods_resolution: dict,
+                  extreme_stiffness_ratio) -> xr.Dataset:
     """The Fig. 4 scene: C of every method, the closed forms, C_norm (46), errors, premises.
 
-    ``ratios``: E1/E2 (a list, or ``{lo, hi, n}`` log-spaced); ``d_values``: shape
+    ``stiffness_ratio``: E1/E2 (a list, or ``{lo, hi, n}`` log-spaced); ``d``: shape
     parameters d of eq. (1); ``h0_over_a``, ``nu1``: the scene; ``methods_resolution``
     maps each method to its resolution keywords (``"accurate"`` is required: it is the
     reference of every relative error). At each point the accurate solution also gives
-    the premise check of p(r) r increasing; at ``extreme_ratios`` the limits of eqs.
+    the premise check of p(r) r increasing; at ``extreme_stiffness_ratio`` the limits of eqs.
     (17), (20), (22), (24) are measured. Units a = 1, E2 = 1.
     """
-    ratios = ratio_grid(ratios)
-    d = np.asarray(d_values, dtype=float)
+    ratios = ratio_grid(stiffness_ratio)
+    d = np.asarray(d, dtype=float)
     mres = dict(methods_resolution)
     if "accurate" not in mres:
         raise ValueError(f"methods_resolution={list(mres)!r} (allowed: must include 'accurate')")
@@ -57,7 +57,7 @@ def sweep_dataset(ratios, d_values, h0_over_a: float, nu1: float, methods_resolu
     C_lo = cf.normal_compliance(R, nu1, 1.0, h0, D, estimate="lower", a=1.0)
     C_ref = 1.0 / ratios + 1.0
 
-    ext = np.asarray(extreme_ratios, dtype=float)
+    ext = np.asarray(extreme_stiffness_ratio, dtype=float)
     ext_sols, C_ext = accurate_grid(ext)
     lim = np.array([[_limit_deviations(s, h0, dd) for s in row] for row, dd in zip(ext_sols, d)])
     eps_ext = nm.binder_parameter(ext, nu1, 1.0, h0)

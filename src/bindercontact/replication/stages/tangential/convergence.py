@@ -18,26 +18,27 @@ SLOPE = {"reproducible_atol": reproducibility.FITTED_SLOPE}
 
 
 def check_cases(cases) -> list[dict]:
-    """The parameter cases of a study, each with keys ratio, h0_over_a, d, nu1."""
+    """The parameter cases of a study, each with keys stiffness_ratio, h0_over_a, d, nu1."""
     cases = list(cases)
     for c in cases:
-        if set(c) != {"ratio", "h0_over_a", "d", "nu1"}:
-            raise ValueError(f"case {c!r} (allowed keys: ratio, h0_over_a, d, nu1)")
+        if set(c) != {"stiffness_ratio", "h0_over_a", "d", "nu1"}:
+            raise ValueError(f"case {c!r} (allowed keys: stiffness_ratio, h0_over_a, d, nu1)")
     return cases
 
 
 def _case_coords(cases):
     return {
         "case": ("case", np.arange(len(cases)), {**ONE, "long_name": "parameter case index"}),
-        **{k: ("case", np.array([float(c[k]) for c in cases]), {**ONE, "long_name": name}) for k, name in (
-            ("ratio", "modulus ratio G1/G2"), ("h0_over_a", "binder thickness h0/a"),
-            ("d", "shape parameter d"), ("nu1", "particle Poisson ratio nu1"))},
+        **{coord: ("case", np.array([float(c[k]) for c in cases]), {**ONE, "long_name": name})
+           for coord, k, name in (
+            ("ratio", "stiffness_ratio", "modulus ratio G1/G2"), ("h0_over_a", "h0_over_a", "binder thickness h0/a"),
+            ("d", "d", "shape parameter d"), ("nu1", "nu1", "particle Poisson ratio nu1"))},
     }
 
 
 def case_compliance(case, model, res, check=False) -> float:
     """C of one parameter case (a = G2 = 1, units 1/(a G2))."""
-    return solve(case["ratio"], case["nu1"], case["h0_over_a"], case["d"], model, res, check).compliance
+    return solve(case["stiffness_ratio"], case["nu1"], case["h0_over_a"], case["d"], model, res, check).compliance
 
 
 def _observed_order(err, unknowns):
@@ -57,7 +58,7 @@ def convergence_dataset(cases, levels, orders, fixed_order: int, fixed_levels: i
     ``mesh_modes`` modes against the ``reference`` mesh with the same modes (so they
     isolate the mesh error); the default resolution's error and error estimate are
     measured against the reference mesh with the default modes. ``cases``: dicts of
-    ratio = G1/G2, h0_over_a, d, nu1. Units a = 1, G2 = 1.
+    stiffness_ratio = G1/G2, h0_over_a, d, nu1. Units a = 1, G2 = 1.
     """
     cases = check_cases(cases)
     ref_res = dict(reference)
@@ -79,7 +80,7 @@ def convergence_dataset(cases, levels, orders, fixed_order: int, fixed_levels: i
             for k, v in enumerate(values):
                 res = {key: int(v), **fixed, "modes": mesh_modes}
                 for b, c in enumerate(cases):
-                    sol = solve(c["ratio"], c["nu1"], c["h0_over_a"], c["d"], model, res, check=False)
+                    sol = solve(c["stiffness_ratio"], c["nu1"], c["h0_over_a"], c["d"], model, res, check=False)
                     err[a, b, k] = abs(sol.compliance / ref_mesh[a, b] - 1.0)
                 size[a, k] = sol.diagnostics.unknowns
         return err, size
@@ -88,7 +89,7 @@ def convergence_dataset(cases, levels, orders, fixed_order: int, fixed_levels: i
     err_p, n_p = study("order", orders, {"levels": int(fixed_levels)})
     err_m = np.array([[abs(case_compliance(c, "scalar", {"modes": int(n)})
                            / case_compliance(c, "scalar", {"modes": ref_modes}) - 1.0) for n in modes] for c in cases])
-    checked = [[solve(c["ratio"], c["nu1"], c["h0_over_a"], c["d"], m, {}) for c in cases] for m in MODELS]
+    checked = [[solve(c["stiffness_ratio"], c["nu1"], c["h0_over_a"], c["d"], m, {}) for c in cases] for m in MODELS]
     err_def = np.array([[abs(s.compliance / ref_def[a, b] - 1.0) for b, s in enumerate(row)]
                         for a, row in enumerate(checked)])
     est_def = np.array([[s.diagnostics.error_estimate for s in row] for row in checked])

@@ -24,22 +24,22 @@ def _clear_caches():
     T.make_mesh.cache_clear()
 
 
-def cost_dataset(case: dict, resolutions, repeats: int, point_ratios, reference: dict) -> xr.Dataset:
+def cost_dataset(case: dict, resolutions, repeats: int, point_stiffness_ratio, reference: dict) -> xr.Dataset:
     """Error against wall time for both models, and the time per point of a checked solve.
 
     For each (levels, order): the cold time of the first solve (assembling the
     cached kernel matrices) and the median warm time over ``repeats`` (one solve,
     no error estimate), with the error against ``reference``. ``point_time``: the
     median of ``repeats`` checked solves (default resolution, error estimate
-    included) at each G1/G2 of ``point_ratios`` — the cost of one point of a sweep.
+    included) at each G1/G2 of ``point_stiffness_ratio`` — the cost of one point of a sweep.
     Run with OPENBLAS_NUM_THREADS=1 (recorded); the file holds timings and is left
-    out of reproducibility comparisons (``contains_timings = 1``). ``case``: ratio =
+    out of reproducibility comparisons (``contains_timings = 1``). ``case``: stiffness_ratio =
     G1/G2, h0_over_a, d, nu1; units a = 1, G2 = 1.
     """
     c = check_cases([dict(case)])[0]
     ref_res = dict(reference)
     res = np.asarray(resolutions, dtype=int)
-    ratios = ratio_grid(point_ratios)
+    ratios = ratio_grid(point_stiffness_ratio)
     nm, nr = len(MODELS), res.shape[0]
     cold, warm, err, size = (np.empty((nm, nr)) for _ in range(4))
     for a, model in enumerate(MODELS):
@@ -48,7 +48,7 @@ def cost_dataset(case: dict, resolutions, repeats: int, point_ratios, reference:
             rk = {"levels": int(lev), "order": int(order)}
             _clear_caches()
             start = time.perf_counter()
-            sol = solve(c["ratio"], c["nu1"], c["h0_over_a"], c["d"], model, rk, check=False)
+            sol = solve(c["stiffness_ratio"], c["nu1"], c["h0_over_a"], c["d"], model, rk, check=False)
             cold[a, k] = time.perf_counter() - start
             warm[a, k] = median_seconds(lambda: case_compliance(c, model, rk), repeats)
             err[a, k] = abs(sol.compliance / ref - 1.0)

@@ -10,18 +10,18 @@ from bindercontact.replication.sweeps import coords as _coords
 from bindercontact.replication.sweeps import ratio_grid
 
 
-def coupling_dataset(nu_values, ratios, d_values, h0_over_a: float, fit_max_nu: float,
+def coupling_dataset(nu1, stiffness_ratio, d, h0_over_a: float, fit_max_nu: float,
                      resolution: dict) -> xr.Dataset:
     """Scalar (12) against vector Cerruti as a function of nu1, and the theta-independent approximation.
 
     ``axisymmetric`` is the scalar model truncated to q = q_0(r) (one mode: only the
     theta-average of u_x enforced). The exponent p of |C_scalar/C_vector - 1| ~ c nu1^p
-    is fitted on 0 < nu1 <= ``fit_max_nu``. ``resolution``: the solver's keywords
-    (empty: its defaults). Units a = 1, G2 = 1.
+    is fitted on 0 < nu1 <= ``fit_max_nu``. ``nu1``, ``stiffness_ratio`` (G1/G2), ``d``:
+    the grid; ``resolution``: the solver's keywords (empty: its defaults). Units a = 1, G2 = 1.
     """
-    nu = np.asarray(nu_values, dtype=float)
-    R = ratio_grid(ratios)
-    d = np.asarray(d_values, dtype=float)
+    nu = np.asarray(nu1, dtype=float)
+    R = ratio_grid(stiffness_ratio)
+    d = np.asarray(d, dtype=float)
     res = dict(resolution)
     h0 = float(h0_over_a)
     shape = (d.size, R.size, nu.size)
@@ -39,7 +39,7 @@ def coupling_dataset(nu_values, ratios, d_values, h0_over_a: float, fit_max_nu: 
     rel_axi = C_axi / C[0] - 1.0
     fit = (nu > 0) & (nu <= fit_max_nu)
     if fit.sum() < 2:
-        raise ValueError(f"fit_max_nu={fit_max_nu!r} leaves fewer than two nu_values > 0 (allowed: >= 2)")
+        raise ValueError(f"fit_max_nu={fit_max_nu!r} leaves fewer than two nu1 > 0 (allowed: >= 2)")
     expo = np.empty(shape[:2])
     coef = np.empty(shape[:2])
     for i, j in np.ndindex(shape[:2]):

@@ -56,11 +56,11 @@ def _punch_moment(sol: T.TangentialSolution, h0: float, d: float) -> float:
     return float(np.sum(wb * sol.modal_traction(r)[0] * r * h0 * (1.0 + d * r**2)))
 
 
-def derivation_dataset(ratio: float, h0_over_a: float, d_values, nu1: float, rho_points, phi_points, nu_points,
+def derivation_dataset(stiffness_ratio: float, h0_over_a: float, d, nu1: float, rho_points, phi_points, nu_points,
                        resolution: dict, hemisphere_radii, mindlin_r, n_angle: int) -> xr.Dataset:
     """Numbers behind the derivation claims: Cerruti's prefactor, Mindlin, (28)–(29), (33)–(35), (37).
 
-    The solved traction is that of the scalar model (12) at ``ratio`` = G1/G2 (and the
+    The solved traction is that of the scalar model (12) at ``stiffness_ratio`` = G1/G2 (and the
     vector model for (37)), per unit force, at the solver's ``resolution``. Cerruti's
     full solution is checked by the force balance on hemispheres of
     ``hemisphere_radii`` about the point force, Mindlin's traction at ``mindlin_r``
@@ -68,8 +68,8 @@ def derivation_dataset(ratio: float, h0_over_a: float, d_values, nu1: float, rho
     :func:`fx_direct` (``n_angle`` points) on the (``rho_points``, ``phi_points``) grid.
     Units a = 1, G2 = 1.
     """
-    h0, res = float(h0_over_a), dict(resolution)
-    d = np.asarray(d_values, dtype=float)
+    ratio, h0, res = stiffness_ratio, float(h0_over_a), dict(resolution)
+    d = np.asarray(d, dtype=float)
     rho = np.asarray(rho_points, dtype=float)
     phi = np.asarray(phi_points, dtype=float)
     nus = np.asarray(nu_points, dtype=float)

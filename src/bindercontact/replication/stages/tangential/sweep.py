@@ -25,20 +25,21 @@ from bindercontact.replication.sweeps import coords as _coords
 from bindercontact.replication.sweeps import ratio_grid
 
 
-def sweep_dataset(ratios, d_values, h0_over_a: float, nu1: float, extreme_ratios, resolution: dict) -> xr.Dataset:
+def sweep_dataset(stiffness_ratio, d, h0_over_a: float, nu1: float, extreme_stiffness_ratio,
+                  resolution: dict) -> xr.Dataset:
     """The Fig. 4 scene for the tangential compliance: both models, closed forms, C_norm, limits.
 
-    ``ratios``: G1/G2 (a list, or ``{lo, hi, n}`` log-spaced); ``d_values``: shape
+    ``stiffness_ratio``: G1/G2 (a list, or ``{lo, hi, n}`` log-spaced); ``d``: shape
     parameters d of eq. (1); ``h0_over_a``, ``nu1``: the scene; ``resolution``: the
     solver's keywords (empty: its defaults, verified against a second resolution).
     C_norm = C/C_ref with C_ref = (1/a)(1/G1 + 1/G2), the analogue of (46)–(47). At
-    each point the premise "q rho increasing" is measured; at ``extreme_ratios`` the
+    each point the premise "q rho increasing" is measured; at ``extreme_stiffness_ratio`` the
     limits of eqs. (18), (21) (rigid particle) and (23), (25) (rigid binder). Units
     a = 1, G2 = 1.
     """
-    ratios = ratio_grid(ratios)
-    d = np.asarray(d_values, dtype=float)
-    ext = np.asarray(extreme_ratios, dtype=float)
+    ratios = ratio_grid(stiffness_ratio)
+    d = np.asarray(d, dtype=float)
+    ext = np.asarray(extreme_stiffness_ratio, dtype=float)
     res = dict(resolution)
     h0 = float(h0_over_a)
 
