@@ -43,7 +43,7 @@ tables: $(STAMP)
 # The layer model's tables (src/bindercontact/data/layer_table) rebuilt from the layer
 # model by the pipeline's target layer_tables (not part of `all`: n_chunks jobs of node
 # solves per problem), then installed; `git diff` shows what changed.
-LAYER_TABLES := results/adequacy/layer_table
+LAYER_TABLES := results/layer/table
 layer-tables: $(STAMP)
 	OPENBLAS_NUM_THREADS=1 $(BIN)/snakemake --cores $(CORES) --workflow-profile workflow/profiles/default layer_tables
 	mkdir -p src/bindercontact/data/layer_table
@@ -51,7 +51,7 @@ layer-tables: $(STAMP)
 
 # The modelling-error envelopes (src/bindercontact/data/envelope) rebuilt from the layer
 # model by the pipeline's target envelope_tables, then installed; `git diff` shows what changed.
-ENVELOPES := results/adequacy/envelope
+ENVELOPES := results/law/envelope
 envelope-tables: $(STAMP)
 	OPENBLAS_NUM_THREADS=1 $(BIN)/snakemake --cores $(CORES) --workflow-profile workflow/profiles/default envelope_tables
 	cp $(ENVELOPES)/normal.npz $(ENVELOPES)/tangential.npz src/bindercontact/data/envelope/
@@ -84,5 +84,5 @@ yade:
 
 clean-results:
 	rm -rf results/kernel results/hfunc results/bounds results/normal results/tangential \
-	       results/adequacy results/dem results/claims results/figures results/report results/logs \
+	       results/adequacy results/layer results/law results/dem results/claims results/figures results/report results/logs \
 	       results/archive

@@ -6,7 +6,7 @@ import pytest
 from bindercontact import envelope, interpolated, moduli
 from bindercontact import layer_interpolated as li
 from bindercontact.replication import reproducibility
-from bindercontact.replication.stages.adequacy import layer_table as lt
+from bindercontact.replication.stages.layer import table as lt
 
 PROBLEMS = ("normal", "tangential")
 

@@ -91,15 +91,6 @@ def _synthetic_sweep(errors, fem_rel_error):
     )
 
 
-def test_model_choice_serves_within_each_tolerance_and_costlier_for_tighter_ones():
-    ds = sa.model_choice_dataset(tolerances=(0.3, 0.01), nu2=[0.0, 0.45], h0_over_a_range=(0.01, 0.1), n_h0_over_a=2,
-                                 log10_ratio_range=(1.0, 2.0), n_log10_ratio=2, d=0.25, nu1=0.2)
-    assert ds.model_index.dims == ("problem", "tol", "nu2", "h0", "ratio")
-    assert bool((ds.bound <= ds.tol).all())
-    assert bool((ds.model_index.sel(tol=0.01) >= ds.model_index.sel(tol=0.3)).all())
-    assert "fem" not in ds.model.values[np.unique(ds.model_index.values)]  # thin binders: the layer model suffices
-
-
 def test_validity_domain_stops_at_the_first_failure():
     sweep = _synthetic_sweep([(0.001, 0, 0), (0.02, 0, 0), (0.001, 0, 0)], fem_rel_error=0.0)
     assert sa.validity_domain(sweep, 0.01) == {"nu2=0.3": 0.1}
@@ -115,4 +106,3 @@ def test_cost_dataset_orders_the_models():
     assert np.all(s > 0)
     assert s[0] < s[1] < s[2]  # closed form, reduced model, FEM (new geometry)
     assert s[3] < s[2]  # a cached geometry skips meshing and assembly
-

@@ -5,7 +5,7 @@ import pytest
 
 from bindercontact.replication import claims, io
 from bindercontact.replication.stages import dvorkin as S
-from bindercontact.replication.stages import dvorkin_verification as V
+from bindercontact.replication.stages.dvorkin import verification as V
 
 GRAIN = {"K": 36.6, "G": 45.0}
 CEMENTS = {"clay": {"K": 21.0, "G": 7.0}, "quartz": {"K": 36.6, "G": 45.0}}

@@ -1,5 +1,7 @@
-# Shared settings of the rules: result folders, the stages, and the two registries
-# (figures, claims sets) from which figures.smk and claims.smk generate their rules.
+# Shared settings of the rules: result folders, the stages, the two registries (figures,
+# claims sets) from which figures.smk and claims.smk generate their rules, and the config
+# access that several stages share (section, the Fig. 4 scene). A helper that serves one
+# stage lives in that stage's rule file.
 
 from importlib import resources
 
@@ -19,7 +21,9 @@ STAGES = {
     "normal": "normal compliance",
     "tangential": "tangential compliance",
     "compare": "accuracy against cost",
-    "adequacy": "model adequacy against FEM",
+    "adequacy": "the reduced models against FEM",
+    "layer": "the edge-aware layer model against FEM, and its tables",
+    "law": "the contact law that chooses its model: envelopes and model choice",
     "fastlaw": "fast contact laws: the interpolated law and the corrected closed form",
     "dvorkin": "touching grains and Dvorkin's contact-cement law",
     "dem": "the laws in a DEM packing (YADE)",
@@ -27,9 +31,9 @@ STAGES = {
 
 # Figures: name -> the stage it belongs to, its NetCDF inputs (under results/) and
 # the claims it supports (the report shows it beside them). A figure is drawn by
-# bindercontact.replication.plotting.<name> (or by the "draw" function named, "module:function"
-# in bindercontact.replication) and captioned by workflow/captions/<name>.rst.
-# Adding a figure: a plotting function, a caption and one line here.
+# bindercontact.replication.stages.<stage>.figures.<name> and captioned by
+# workflow/captions/<name>.rst. Adding a figure: a function in the stage's figures
+# module, a caption and one line here.
 FIGURE_TABLE = {
     "fig_A1": {"stage": "kernel", "inputs": ["kernel/kernel.nc"],
                "claims": ["FigA1-approximation", "A1-bounds", "A4-endpoints"]},
@@ -54,30 +58,27 @@ FIGURE_TABLE = {
     "fig_adequacy_tangential": {"stage": "adequacy", "inputs": ["adequacy/tangential.nc"],
                                 "claims": ["adequacy-tangential-traction-only", "adequacy-tangential-validity-1pct",
                                            "adequacy-tangential-validity-5pct", "adequacy-tangential-closed-form"]},
-    "fig_adequacy_layer": {"stage": "adequacy", "inputs": ["adequacy/layer.nc"],
+    "fig_adequacy_layer": {"stage": "layer", "inputs": ["layer/normal.nc"],
                            "claims": ["layer-normal-target", "layer-normal-band", "layer-normal-modes"]},
-    "fig_adequacy_layer_tangential": {"stage": "adequacy", "inputs": ["adequacy/layer_tangential.nc"],
+    "fig_adequacy_layer_tangential": {"stage": "layer", "inputs": ["layer/tangential.nc"],
                                       "claims": ["layer-tangential-target", "layer-tangential-band",
                                                  "layer-tangential-modes"]},
-    "fig_model_choice": {"stage": "adequacy", "inputs": ["adequacy/model_choice.nc"],
+    "fig_model_choice": {"stage": "law", "inputs": ["law/model_choice.nc"],
                          "claims": ["law-rtol-1pct", "law-rtol-5pct"]},
     "fig_fastlaw_validation": {"stage": "fastlaw", "inputs": ["fastlaw/validation.nc"],
                                "claims": ["fastlaw-interpolated-accuracy", "fastlaw-interpolated-bound",
                                           "fastlaw-corrected-accuracy", "fastlaw-corrected-bound"]},
     "fig_dvorkin_error": {"stage": "dvorkin", "inputs": ["dvorkin/factors.nc"],
-                          "draw": "plotting_dvorkin:fig_dvorkin_error",
                           "claims": ["dvorkin-Sn-accuracy", "dvorkin-St-accuracy", "dvorkin-rigid-bond-bound",
                                      "dvorkin-same-model"]},
     "fig_dvorkin_touching": {"stage": "dvorkin", "inputs": ["dvorkin/touching.nc"],
-                             "draw": "plotting_dvorkin:fig_dvorkin_touching",
                              "claims": ["touching-connects", "touching-closed-form-log-decay",
                                         "touching-binder-term-vanishes", "touching-dvorkin-value"]},
     "fig_dvorkin_verification": {"stage": "dvorkin", "inputs": ["dvorkin/verification.nc"],
-                                 "draw": "plotting_dvorkin:fig_dvorkin_verification",
                                  "claims": ["spheres-convergence", "spheres-film-continuity", "spheres-axis-layer"]},
-    "fig_dem": {"stage": "dem", "inputs": ["dem/moduli.nc"], "draw": "stages.dem:fig_dem",
+    "fig_dem": {"stage": "dem", "inputs": ["dem/moduli.nc"],
                 "claims": ["dem-closed-form-5pct", "dem-closed-form-1pct", "dem-law-cost"]},
-    "fig_dem_cement": {"stage": "dem", "inputs": ["dem/cement/moduli.nc"], "draw": "stages.dem:fig_dem_cement",
+    "fig_dem_cement": {"stage": "dem", "inputs": ["dem/cement/moduli.nc"],
                        "claims": ["dem-cement-dvorkin-5pct", "dem-cement-dvorkin-1pct", "dem-cement-closed-form",
                                   "dem-cement-effective-medium"]},
 }
@@ -109,21 +110,19 @@ CLAIMS_TABLE = {
                               "inputs": ["tangential/derivation.nc"]},
     "adequacy": {"stage": "adequacy", "set": "main", "judge": "stages.adequacy:judge_adequacy_claims",
                  "inputs": ["adequacy/adequacy.nc"]},
-    "adequacy_layer": {"stage": "adequacy", "set": "layer", "judge": "stages.adequacy:judge_layer_claims",
-                       "inputs": ["adequacy/layer.nc"]},
-    "adequacy_layer_tangential": {"stage": "adequacy", "set": "layer_tangential",
-                                  "judge": "stages.adequacy:judge_layer_tangential_claims",
-                                  "inputs": ["adequacy/layer_tangential.nc"]},
-    "adequacy_envelope": {"stage": "adequacy", "set": "envelope", "judge": "stages.adequacy:judge_envelope_claims",
-                          "inputs": ["adequacy/envelope_validation.nc"]},
-    "adequacy_layer_table": {"stage": "adequacy", "set": "layer_table",
-                             "judge": "stages.adequacy:judge_layer_table_claims",
-                             "inputs": ["adequacy/layer_table_validation.nc"]},
-    "adequacy_law": {"stage": "adequacy", "set": "law", "judge": "stages.adequacy:judge_contact_law_claims",
-                     "inputs": ["adequacy/law_heldout.nc", "adequacy/model_choice.nc"]},
     "adequacy_tangential": {"stage": "adequacy", "set": "tangential",
                             "judge": "stages.adequacy:judge_tangential_adequacy_claims",
                             "inputs": ["adequacy/tangential.nc"]},
+    "layer": {"stage": "layer", "set": "main", "judge": "stages.layer:judge_layer_claims",
+              "inputs": ["layer/normal.nc"]},
+    "layer_tangential": {"stage": "layer", "set": "tangential", "judge": "stages.layer:judge_layer_tangential_claims",
+                         "inputs": ["layer/tangential.nc"]},
+    "layer_table": {"stage": "layer", "set": "table", "judge": "stages.layer:judge_layer_table_claims",
+                    "inputs": ["layer/table_validation.nc"]},
+    "law_envelope": {"stage": "law", "set": "envelope", "judge": "stages.law:judge_envelope_claims",
+                     "inputs": ["law/envelope_validation.nc"]},
+    "law": {"stage": "law", "set": "main", "judge": "stages.law:judge_contact_law_claims",
+            "inputs": ["law/heldout.nc", "law/model_choice.nc"]},
     "fastlaw": {"stage": "fastlaw", "set": "main", "judge": "stages.fastlaw:judge_fastlaw_claims",
                 "inputs": ["fastlaw/validation.nc", "fastlaw/slice.nc"]},
     "fastlaw_cost": {"stage": "fastlaw", "set": "cost", "judge": "stages.fastlaw:judge_cost_claims",
@@ -133,7 +132,7 @@ CLAIMS_TABLE = {
     "dvorkin_touching": {"stage": "dvorkin", "set": "touching", "judge": "stages.dvorkin:judge_touching_claims",
                          "inputs": ["dvorkin/touching.nc"]},
     "dvorkin_verification": {"stage": "dvorkin", "set": "verification",
-                             "judge": "stages.dvorkin_verification:judge_verification_claims",
+                             "judge": "stages.dvorkin:judge_verification_claims",
                              "inputs": ["dvorkin/verification.nc"]},
     "dem": {"stage": "dem", "set": "main", "judge": "stages.dem:judge_dem_claims", "inputs": ["dem/moduli.nc"]},
     "dem_cement": {"stage": "dem", "set": "cement", "judge": "stages.dem:judge_cement_claims",
@@ -141,14 +140,12 @@ CLAIMS_TABLE = {
 }
 
 
-# The layer model's tables (layer_table.smk).
-LAYER_TABLE = f"{RESULTS}/adequacy/layer_table"
-LAYER_TABLE_AXES = ("h0_over_a", "nu2", "log10_ratio", "d", "nu1")
-
-
-def layer_table_counts(problem):
-    """Nodes per axis of ``problem``'s table, in the table's axis order."""
-    return [section("layer.table")["counts"][problem][k] for k in LAYER_TABLE_AXES]
+# The stages' result folders that their rule files name.
+LAYER = f"{RESULTS}/layer"
+LAYER_TABLE = f"{LAYER}/table"
+LAW = f"{RESULTS}/law"
+FASTLAW = f"{RESULTS}/fastlaw"
+FASTLAW_TABLES = f"{FASTLAW}/tables"
 
 
 def package_file(*parts):
@@ -209,80 +206,3 @@ def scene_params(name):
 def sweep_chunk_cfg(name, index):
     """One chunk of a stage's Fig. 4 sweep: the stage's sweep settings at one value of d."""
     return section(name) | scene() | {"d": [config["scene"]["d"][int(index)]]}
-
-
-def map_chunk_cfg(index):
-    """One chunk of the larger FEM map: one value of h0/a."""
-    cfg = section("adequacy.map") | {"nu1": config["scene"]["nu1"]}
-    return cfg | {"h0_over_a": [cfg["h0_over_a"][int(index)]]}
-
-
-# fastlaw: the result folders, the table layouts and the jobs of the full table rebuild.
-FASTLAW = f"{RESULTS}/fastlaw"
-FASTLAW_TABLES = f"{FASTLAW}/tables"
-FASTLAW_PROBLEMS = ("normal", "tangential")
-
-
-def fastlaw_table_cfg(problem):
-    """The config of one table (fastlaw.tables.<problem>), keys sorted."""
-    return section("fastlaw")["tables"][problem]
-
-
-def fastlaw_check_layout():
-    """Each table has one more edge than pieces; the slice names pieces that exist."""
-    for problem in FASTLAW_PROBLEMS:
-        table = fastlaw_table_cfg(problem)
-        pieces = len(table["pieces"])
-        if len(table["edges"]) != pieces + 1:
-            sys.exit(f"bindercontact: invalid configuration:\n  fastlaw.tables.{problem}.edges has "
-                     f"{len(table['edges'])} values (allowed: one more than its {pieces} pieces)")
-        bad = [i for i in config["fastlaw"]["slice"][problem] if i >= pieces]
-        if bad:
-            sys.exit(f"bindercontact: invalid configuration:\n  fastlaw.slice.{problem} = {bad} is not "
-                     f"allowed (allowed: piece indices below {pieces})")
-
-
-fastlaw_check_layout()
-
-
-def fastlaw_piece_cfg(problem, index):
-    """Piece `index` of a table: its two edges, its node counts, the solver resolution."""
-    table, i = fastlaw_table_cfg(problem), int(index)
-    return {"problem": problem, "index": i, "edges": table["edges"][i:i + 2], "nodes": table["pieces"][i],
-            "resolution": table["resolution"]}
-
-
-def fastlaw_pieces(problem, indices=None):
-    """The piece files of a table (every piece, or those listed)."""
-    if indices is None:
-        indices = range(len(config["fastlaw"]["tables"][problem]["pieces"]))
-    return [f"{FASTLAW_TABLES}/pieces/{problem}_{i}.nc" for i in indices]
-
-
-def fastlaw_sets(problem):
-    """The validation sets of a table: name -> points (random boxes; the corners at the edges)."""
-    validation = fastlaw_table_cfg(problem)["validation"]
-    corners = validation["corners"] | {"edges": fastlaw_table_cfg(problem)["edges"]}
-    return validation["boxes"] | {"corners": corners}
-
-
-def fastlaw_set_size(spec):
-    return spec["n"] if "n" in spec else len(spec["edges"]) * len(spec["d"]) * len(spec["nu1"])
-
-
-def fastlaw_references(problem):
-    """The reference chunk files of a table's validation design, set by set."""
-    size = fastlaw_table_cfg(problem)["validation"]["chunk_points"]
-    return [f"{FASTLAW_TABLES}/reference/{problem}_{name}_{c}.nc"
-            for name, spec in fastlaw_sets(problem).items()
-            for c in range(-(-fastlaw_set_size(spec) // size))]
-
-
-def fastlaw_reference_cfg(problem, name, chunk):
-    validation = fastlaw_table_cfg(problem)["validation"]
-    return {"problem": problem, "name": name, "chunk": int(chunk), "chunk_points": validation["chunk_points"],
-            "points": fastlaw_sets(problem)[name], "reference": validation["reference"]}
-
-
-def fastlaw_samples_cfg(problem):
-    return {"problem": problem} | section("fastlaw")["corrected"][problem]

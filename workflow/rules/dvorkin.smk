@@ -34,7 +34,7 @@ rule dvorkin_verification:
     output:
         nc=f"{RESULTS}/dvorkin/verification.nc",
     params:
-        builder="stages.dvorkin_verification:verification_dataset",
+        builder="stages.dvorkin:verification_dataset",
         cfg=section("dvorkin.verification"),
     log:
         f"{LOGS}/dvorkin_verification.log",

@@ -11,6 +11,9 @@
 #   snakemake --workflow-profile workflow/profiles/slurm fastlaw_tables
 
 
+include: "helpers/fastlaw.smk"
+
+
 rule fastlaw_piece:
     wildcard_constraints:
         problem="normal|tangential",

@@ -14,7 +14,7 @@ for figure_name, figure in FIGURE_TABLE.items():
                 category=f"{figure['stage']}: {STAGES[figure['stage']]}",
             ),
         params:
-            draw=figure.get("draw", f"plotting:{figure_name}"),
+            draw=f"stages.{figure['stage']}.figures:{figure_name}",
             style=plot_style(),
         log:
             f"{LOGS}/{figure_name}.log",

@@ -1,1 +1,1 @@
-"""One module (or package) per stage of the replication, named by topic."""
+"""One package per stage of the replication, named by topic: its builders, judges and figures."""

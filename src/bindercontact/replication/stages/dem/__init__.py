@@ -5,7 +5,7 @@ binder bridge at every pair closer than a gap threshold, each bridge's geometry
 (a, h0, d) from the two spheres and a binder volume, its kn and ks by every law
 and their cost (:mod:`.bridges`); the packing loaded quasi-statically in YADE, one
 run per law, giving the effective Young's modulus and Poisson ratio
-(:mod:`.loading`); the figure (:mod:`.figure`) and the verdicts (:mod:`.judges`).
+(:mod:`.loading`); the figures (:mod:`.figures`) and the verdicts (:mod:`.judges`).
 A second scene, cemented sand (:mod:`.cement`), takes the same packing with its
 grains touching, cement at each contact (Dvorkin's geometry, h0 = 0), loads it the
 same way and compares the exact grain law, its closed form and Dvorkin's fit.
@@ -36,12 +36,12 @@ CEMENT_REFERENCE = "grain"
 #: Each public name and the submodule that defines it, imported on first use (PEP 562).
 _EXPORTS = {
     "bridges_dataset": "bridges", "packing_dataset": "bridges",
-    "pairs_within": "bridges", "fig_dem": "figure", "cheapest_law": "judges", "judge_dem_claims": "judges",
+    "pairs_within": "bridges", "fig_dem": "figures", "cheapest_law": "judges", "judge_dem_claims": "judges",
     "load_job": "loading", "loading_dataset": "loading", "moduli": "loading", "moduli_dataset": "loading",
     "law_moduli": "loading", "bulk_shear": "cement", "cement_bridges_dataset": "cement",
     "cement_moduli_dataset": "cement", "cement_radius": "cement", "dvorkin_compliances": "cement",
     "equivalent_radius": "cement", "grain_closed_form_compliances": "cement", "grain_compliances": "cement",
-    "lens_volume": "cement", "touching_pairs": "cement", "uniform_strain_moduli": "cement", "fig_dem_cement": "figure",
+    "lens_volume": "cement", "touching_pairs": "cement", "uniform_strain_moduli": "cement", "fig_dem_cement": "figures",
     "judge_cement_claims": "judges",
     "YadeError": "yade_run", "run_scene": "yade_run", "yade_executable": "yade_run",
 }

@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 
 from bindercontact.replication import claims, sweeps
-from bindercontact.replication.stages.adequacy import layer as al
+from bindercontact.replication.stages.layer import normal as al
 
 BOX = dict(n_points=3, seed=14, h0_over_a_range=(0.01, 0.25), nu2_range=(0.0, 0.45), log10_ratio_range=(-2.0, 2.0),
            d_range=(0.0, 0.9), nu1_range=(0.0, 0.4), fem_grading=0.5, fem_L=1000.0, modes=4, lens_modes=1,
@@ -20,8 +20,8 @@ def test_chunks_gather_into_the_whole_set_and_are_judged():
     for name, var in {**ds.data_vars, **ds.coords}.items():
         assert "units" in var.attrs and "long_name" in var.attrs, name
     assert np.all(np.abs(ds.rel_error) < np.abs(ds.rel_error_reduced))  # closer to FEM than eq. (7)
-    merged = claims.merge("adequacy", al.judge_layer_claims(ds, "layer.nc"), "layer")
-    assert {r["id"] for r in merged} == set(claims.ledger("adequacy", "layer"))
+    merged = claims.merge("layer", al.judge_layer_claims(ds, "normal.nc"))
+    assert {r["id"] for r in merged} == set(claims.ledger("layer"))
 
 
 def test_a_chunk_out_of_range_is_refused():

@@ -75,8 +75,8 @@ def envelope_validation_dataset(env_normal, env_tangential, held_normal, held_ta
     the rebuild (module docstring).
 
     ``env_*``: :func:`envelope_dataset` outputs (the rebuild, at the package's nodes or a
-    subset); ``held_*``: the layer validation sets (``adequacy/layer.nc``,
-    ``adequacy/layer_tangential.nc``); ``n_points`` random points per problem from ``seed``,
+    subset); ``held_*``: the layer validation sets (``layer/normal.nc``,
+    ``layer/tangential.nc``); ``n_points`` random points per problem from ``seed``,
     uniform over the box (log-uniform ratio).
     """
     out = {}

@@ -1,4 +1,4 @@
-r"""The adequacy stage's set "layer_tangential": the edge-aware tangential layer model against mode-1 FEM.
+r"""The layer stage's set "tangential": the edge-aware tangential layer model against mode-1 FEM.
 
 Held-out validation of :mod:`bindercontact.layer_tangential`: ``n_points`` joints
 drawn at random (seeded) over the box h0/a, nu2, log10(G1/G2), d, nu1 (uniform in
@@ -24,7 +24,7 @@ import numpy as np
 import xarray as xr
 
 from bindercontact import fem, layer_tangential, tangential
-from bindercontact.replication.stages.adequacy.layer import draw_points, layer_accuracy_claims, layer_comparison_dataset
+from bindercontact.replication.stages.layer.normal import draw_points, layer_accuracy_claims, layer_comparison_dataset
 
 _ONE = {"units": "1"}
 _C_UNITS = {"units": "1/(a G2)"}

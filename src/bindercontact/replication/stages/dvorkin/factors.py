@@ -8,7 +8,7 @@ of a pack from the moduli and the porosity, and the factors are recovered from t
 ``contact_cement`` the moduli. The conversion to a contact compliance is
 :mod:`bindercontact.dvorkin`'s (1/C_z = 2 pi R M_c Ŝn, 1/C_x = 2 pi R G_c Ŝτ). Moduli in
 GPa, lengths in units of R, compliances in 1/(GPa R). The verification of the solver
-itself is :mod:`bindercontact.replication.stages.dvorkin_verification`.
+itself is :mod:`bindercontact.replication.stages.dvorkin.verification`.
 """
 
 from __future__ import annotations

@@ -1,4 +1,4 @@
-r"""Adequacy set "layer": the edge-aware layer model (:mod:`bindercontact.layer`) against FEM.
+r"""The layer stage's set "main": the edge-aware layer model (:mod:`bindercontact.layer`) against FEM.
 
 Held-out validation: ``n_points`` joints drawn at random (seeded) over the box
 h0/a, nu2, log10(E1/M2), d, nu1 (uniform in each; E1/M2 the particle's Young's

@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 
 from bindercontact.replication import claims, sweeps
-from bindercontact.replication.stages.adequacy import layer_tangential as lt
+from bindercontact.replication.stages.layer import tangential as lt
 
 BOX = dict(n_points=3, seed=5, h0_over_a_range=(0.01, 0.25), nu2_range=(0.0, 0.45), log10_ratio_range=(-2.0, 2.0),
            d_range=(0.0, 0.9), nu1_range=(0.0, 0.4), fem_grading=0.35, fem_L=1000.0, modes=4, lens_modes=1,
@@ -23,8 +23,8 @@ def test_chunks_gather_into_the_held_out_set_and_are_judged():
     assert np.all(np.abs(ds.rel_error) < 0.005)
     assert np.all(ds.rel_error_reduced < 0)  # the reduced model is too stiff
     records = lt.judge_layer_tangential_claims(ds, "adequacy_layer_tangential.nc")
-    merged = claims.merge("adequacy", records, "layer_tangential")
-    assert {r["id"] for r in merged} == set(claims.ledger("adequacy", "layer_tangential"))
+    merged = claims.merge("layer", records, "tangential")
+    assert {r["id"] for r in merged} == set(claims.ledger("layer", "tangential"))
 
 
 def test_chunk_out_of_range_is_refused():

@@ -1,0 +1,100 @@
+# law: the contact law that chooses its model: the modelling-error envelopes of the reduced
+# models from the layer model (package data: `envelope_package_data` writes the .npz that
+# belongs in src/bindercontact/data/envelope/, `envelope_validation` checks that file
+# against the rebuild), their validation, the law on the held-out FEM points, its map.
+
+
+rule envelope:
+    wildcard_constraints:
+        problem="normal|tangential",
+    output:
+        nc=f"{LAW}/envelope_{{problem}}.nc",
+    params:
+        builder="stages.law:envelope_dataset",
+        cfg=lambda wildcards: {"problem": wildcards.problem}
+        | {k: v for k, v in section("law.envelope").items() if k in ("h0_over_a", "nu2", "log10_ratio", "d", "nu1")},
+    log:
+        f"{LOGS}/envelope_{{problem}}.log",
+    conda:
+        ENV
+    script:
+        "../scripts/dataset.py"
+
+
+rule envelope_package_data:
+    wildcard_constraints:
+        problem="normal|tangential",
+    input:
+        f"{LAW}/envelope_{{problem}}.nc",
+    output:
+        npz=f"{LAW}/envelope/{{problem}}.npz",
+    params:
+        writer="stages.law:write_envelope",
+        cfg={"margin": config["law"]["envelope"]["margin"]},
+    log:
+        f"{LOGS}/envelope_package_data_{{problem}}.log",
+    conda:
+        ENV
+    script:
+        "../scripts/package_data.py"
+
+
+rule envelope_tables:
+    input:
+        expand(rules.envelope_package_data.output.npz, problem=("normal", "tangential")),
+
+
+rule envelope_validation:
+    input:
+        f"{LAW}/envelope_normal.nc",
+        f"{LAW}/envelope_tangential.nc",
+        rules.adequacy_layer.output.nc,
+        rules.adequacy_layer_tangential.output.nc,
+    output:
+        nc=f"{LAW}/envelope_validation.nc",
+    params:
+        builder="stages.law:envelope_validation_dataset",
+        cfg={k: config["law"]["envelope"][k] for k in ("n_points", "seed")},
+    log:
+        f"{LOGS}/envelope_validation.log",
+    conda:
+        ENV
+    script:
+        "../scripts/dataset.py"
+
+
+rule law_heldout:
+    input:
+        rules.adequacy_layer.output.nc,
+        rules.adequacy_layer_tangential.output.nc,
+    output:
+        nc=f"{LAW}/heldout.nc",
+    params:
+        builder="stages.law:law_heldout_dataset",
+        cfg={"tolerances": config["law"]["model_choice"]["tolerances"]},
+    log:
+        f"{LOGS}/law_heldout.log",
+    conda:
+        ENV
+    script:
+        "../scripts/dataset.py"
+
+
+rule model_choice:
+    output:
+        nc=f"{LAW}/model_choice.nc",
+    params:
+        builder="stages.law:model_choice_dataset",
+        cfg=section("law.model_choice"),
+    log:
+        f"{LOGS}/model_choice.log",
+    conda:
+        ENV
+    script:
+        "../scripts/dataset.py"
+
+
+rule law:
+    input:
+        claims_of("law"),
+        figures_of("law"),
