@@ -189,8 +189,8 @@ layer:
       log10_ratio_range: [-2.0, 2.0]
       d_range: [0.0, 0.9]
       nu1_range: [0.0, 0.4]
-      fem_grading: 0.18
-      fem_L: 1000.0
+      grading: 0.18
+      L: 1000.0
       modes: 4
       lens_modes: 1
       mode_study: [1, 2, 4, 6]
@@ -204,8 +204,8 @@ layer:
       log10_ratio_range: [-2.0, 2.0]
       d_range: [0.0, 0.9]
       nu1_range: [0.0, 0.4]
-      fem_grading: 0.18
-      fem_L: 1000.0
+      grading: 0.18
+      L: 1000.0
       modes: 4
       lens_modes: 1
       mode_study: [1, 2, 4, 6]

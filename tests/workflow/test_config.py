@@ -69,3 +69,21 @@ def test_all_problems_reported_at_once():
     with pytest.raises(ConfigError) as err:
         check_config(cfg, SCHEMA)
     assert "plot.dpi" in str(err.value) and "kernel.n_log" in str(err.value)
+
+
+def test_sections_are_few_and_each_has_its_schema_file():
+    """The config is nested by subject: at most 16 sections, each described by its own
+    schema file (workflow/schemas/<section>.schema.yaml), no schema without a section."""
+    files = {p.name[: -len(".schema.yaml")] for p in SCHEMA.glob("*.schema.yaml")} - {"definitions"}
+    assert set(GOOD) == files
+    assert len(GOOD) <= 16
+
+
+def test_a_definition_given_by_two_schema_files_is_rejected(tmp_path):
+    for path in SCHEMA.glob("*.schema.yaml"):
+        (tmp_path / path.name).write_text(path.read_text())
+    kernel = yaml.safe_load((tmp_path / "kernel.schema.yaml").read_text())
+    twice = kernel | {"definitions": {"count": {"type": "integer"}}}  # "count" is a shared definition
+    (tmp_path / "kernel.schema.yaml").write_text(yaml.safe_dump(twice))
+    with pytest.raises(ValueError, match="definition 'count' is already given"):
+        check_config(copy.deepcopy(GOOD), tmp_path)

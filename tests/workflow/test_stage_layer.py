@@ -7,7 +7,7 @@ from bindercontact.replication import claims, sweeps
 from bindercontact.replication.stages.layer import normal as al
 
 BOX = dict(n_points=3, seed=14, h0_over_a_range=(0.01, 0.25), nu2_range=(0.0, 0.45), log10_ratio_range=(-2.0, 2.0),
-           d_range=(0.0, 0.9), nu1_range=(0.0, 0.4), fem_grading=0.5, fem_L=1000.0, modes=4, lens_modes=1,
+           d_range=(0.0, 0.9), nu1_range=(0.0, 0.4), grading=0.5, L=1000.0, modes=4, lens_modes=1,
            mode_study=(2, 4))
 
 

@@ -35,11 +35,7 @@ properties:
       stiffness_ratio: {$ref: '#/definitions/positive_grid', description: G1/G2 of the sweep}
       d: {$ref: '#/definitions/d_grid'}
       grading: {$ref: '#/definitions/fem_grading'}
-      L:
-        type: number
-        minimum: 10
-        maximum: 1000000.0
-        description: truncation radius L/a of the particle
+      L: {$ref: '#/definitions/fem_radius', description: truncation radius L/a of the particle}
   cost:
     description: Timing of each model at one joint (median of repeats).
     type: object
@@ -66,11 +62,6 @@ properties:
       grading: {$ref: '#/definitions/fem_grading'}
       L: {$ref: '#/definitions/fem_radius'}
 definitions:
-  fem_radius:
-    description: radius L/a of the FEM's particle domain (the library allows 10 to 1e6)
-    type: number
-    minimum: 10
-    maximum: 1000000.0
   joint:
     type: object
     additionalProperties: false

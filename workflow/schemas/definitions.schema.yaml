@@ -13,6 +13,11 @@ definitions:
       rtol: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1}
   count: {type: integer, minimum: 2}
   d_grid: {type: array, minItems: 1, items: {$ref: '#/definitions/shape_parameter'}}
+  fem_radius:
+    description: radius L/a of the FEM's particle domain (the library allows 10 to 1e6)
+    type: number
+    minimum: 10
+    maximum: 1000000.0
   fem_grading: {type: number, exclusiveMinimum: 0, maximum: 0.7}
   poisson_ratio: {type: number, exclusiveMinimum: -1, exclusiveMaximum: 0.5}
   positive: {type: number, exclusiveMinimum: 0}

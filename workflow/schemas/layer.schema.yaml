@@ -14,7 +14,7 @@ properties:
         description: held-out validation of the edge-aware layer model against FEM, chunked
         type: object
         additionalProperties: false
-        required: [n_points, seed, h0_over_a_range, nu2_range, log10_ratio_range, d_range, nu1_range, fem_grading, fem_L,
+        required: [n_points, seed, h0_over_a_range, nu2_range, log10_ratio_range, d_range, nu1_range, grading, L,
           modes, lens_modes, mode_study, n_chunks]
         properties:
           n_points:
@@ -44,12 +44,8 @@ properties:
             minItems: 2
             maxItems: 2
             items: {$ref: '#/definitions/poisson_ratio'}
-          fem_grading: {$ref: '#/definitions/fem_grading'}
-          fem_L:
-            type: number
-            minimum: 10
-            maximum: 1000000.0
-            description: truncation radius L/a of the FEM
+          grading: {$ref: '#/definitions/fem_grading'}
+          L: {$ref: '#/definitions/fem_radius', description: truncation radius L/a of the FEM}
           modes:
             type: integer
             minimum: 3
@@ -62,7 +58,7 @@ properties:
         description: held-out validation of the tangential layer model against mode-1 FEM, chunked
         type: object
         additionalProperties: false
-        required: [n_points, seed, h0_over_a_range, nu2_range, log10_ratio_range, d_range, nu1_range, fem_grading, fem_L,
+        required: [n_points, seed, h0_over_a_range, nu2_range, log10_ratio_range, d_range, nu1_range, grading, L,
           modes, lens_modes, mode_study, n_chunks]
         properties:
           n_points:
@@ -92,12 +88,8 @@ properties:
             minItems: 2
             maxItems: 2
             items: {$ref: '#/definitions/poisson_ratio'}
-          fem_grading: {$ref: '#/definitions/fem_grading'}
-          fem_L:
-            type: number
-            minimum: 10
-            maximum: 1000000.0
-            description: truncation radius L/a of the FEM
+          grading: {$ref: '#/definitions/fem_grading'}
+          L: {$ref: '#/definitions/fem_radius', description: truncation radius L/a of the FEM}
           modes:
             type: integer
             minimum: 3

@@ -114,12 +114,12 @@ layer:
   validation:
     normal:
       n_points: 2
-      fem_grading: 0.5
+      grading: 0.5
       mode_study: [2, 4]
       n_chunks: 2
     tangential:
       n_points: 2
-      fem_grading: 0.5
+      grading: 0.5
       mode_study: [2, 4]
       n_chunks: 2
   table:

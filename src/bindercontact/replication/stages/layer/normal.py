@@ -38,14 +38,14 @@ def draw_points(n_points, seed, h0_over_a_range, nu2_range, log10_ratio_range, d
 
 
 def layer_validation_dataset(n_points, seed, h0_over_a_range, nu2_range, log10_ratio_range, d_range, nu1_range,
-                             fem_grading, fem_L, modes, lens_modes, mode_study, chunk, n_chunks) -> xr.Dataset:
+                             grading, L, modes, lens_modes, mode_study, chunk, n_chunks) -> xr.Dataset:
     """The held-out comparison of the layer model with FEM (module docstring).
 
     The ``n_points`` points are drawn from ``seed`` as one set; this call computes the
     share ``chunk`` of ``n_chunks`` (points ``chunk``, ``chunk + n_chunks``, ...), so
     that chunks computed side by side and gathered along ``point`` give the whole set.
 
-    ``*_range``: (low, high) of each coordinate of the box; ``fem_grading``, ``fem_L``:
+    ``*_range``: (low, high) of each coordinate of the box; ``grading``, ``L``:
     FEM resolution (:class:`bindercontact.fem_mesh.Resolution`); ``modes``,
     ``lens_modes``: the layer model served (its estimate from ``modes - 2``);
     ``mode_study``: the binder modes of the convergence study (ascending).
@@ -58,7 +58,7 @@ def layer_validation_dataset(n_points, seed, h0_over_a_range, nu2_range, log10_r
     M2 = moduli.constrained_modulus(1.0, p["nu2"])
     E1 = p["stiffness_ratio"] * M2
     args = (E1, p["nu1"], 1.0, p["nu2"], p["h0"], p["d"])
-    C_fem, C_fem_err = fem.normal_compliance_with_error(*args, grading=fem_grading, L=fem_L)
+    C_fem, C_fem_err = fem.normal_compliance_with_error(*args, grading=grading, L=L)
     C, est = layer.normal_compliance_with_error(*args, modes=modes, lens_modes=lens_modes)
     study = np.stack([layer.normal_compliance(*args, modes=m, lens_modes=lens_modes) for m in mode_study])
     C_red = normal.compliance(E1, p["nu1"], M2, p["h0"], p["d"])
@@ -70,7 +70,7 @@ def layer_validation_dataset(n_points, seed, h0_over_a_range, nu2_range, log10_r
                "title": "Edge-aware layer model against FEM on held-out points"},
         config={"seed": seed, "h0_over_a_range": h0_over_a_range, "nu2_range": nu2_range,
                 "log10_ratio_range": log10_ratio_range, "d_range": d_range, "nu1_range": nu1_range,
-                "fem_grading": fem_grading, "fem_L": fem_L, "modes": modes, "lens_modes": lens_modes},
+                "fem_grading": grading, "fem_L": L, "modes": modes, "lens_modes": lens_modes},
         extra={})
 
 

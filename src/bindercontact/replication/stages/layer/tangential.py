@@ -32,12 +32,12 @@ _BOX = ("h0", "nu2", "stiffness_ratio", "d", "nu1")
 
 
 def layer_tangential_validation_dataset(n_points, seed, h0_over_a_range, nu2_range, log10_ratio_range, d_range,
-                                        nu1_range, fem_grading, fem_L, modes, lens_modes, mode_study, chunk,
+                                        nu1_range, grading, L, modes, lens_modes, mode_study, chunk,
                                         n_chunks) -> xr.Dataset:
     """One chunk of the held-out comparison of the tangential layer model with FEM (module docstring).
 
     ``*_range``: (low, high) of each coordinate of the box (``log10_ratio_range`` of
-    log10(G1/G2)); ``fem_grading``, ``fem_L``: FEM resolution
+    log10(G1/G2)); ``grading``, ``L``: FEM resolution
     (:class:`bindercontact.fem_mesh.Resolution`); ``modes``, ``lens_modes``: the layer
     model served (its estimate from ``modes - 2``); ``mode_study``: the binder modes of
     the convergence study (ascending); ``chunk`` of ``n_chunks`` (0-based): which share
@@ -49,7 +49,7 @@ def layer_tangential_validation_dataset(n_points, seed, h0_over_a_range, nu2_ran
     idx = np.array_split(np.arange(n_points), int(n_chunks))[int(chunk)]
     p = {k: v[idx] for k, v in p.items()}
     args = (p["stiffness_ratio"], p["nu1"], 1.0, p["nu2"], p["h0"], p["d"])
-    C_fem, C_fem_err = fem.tangential_compliance_with_error(*args, grading=fem_grading, L=fem_L)
+    C_fem, C_fem_err = fem.tangential_compliance_with_error(*args, grading=grading, L=L)
     C, est = layer_tangential.tangential_compliance_with_error(*args, modes=modes, lens_modes=lens_modes)
     study = np.stack([layer_tangential.tangential_compliance(*args, modes=m, lens_modes=lens_modes)
                       for m in mode_study]).reshape(len(mode_study), idx.size)
@@ -62,7 +62,7 @@ def layer_tangential_validation_dataset(n_points, seed, h0_over_a_range, nu2_ran
                "title": "Edge-aware tangential layer model against mode-1 FEM on held-out points"},
         config={"seed": seed, "n_points": int(n_points), "h0_over_a_range": h0_over_a_range, "nu2_range": nu2_range,
                 "log10_ratio_range": log10_ratio_range, "d_range": d_range, "nu1_range": nu1_range,
-                "fem_grading": fem_grading, "fem_L": fem_L, "modes": modes, "lens_modes": lens_modes},
+                "fem_grading": grading, "fem_L": L, "modes": modes, "lens_modes": lens_modes},
         extra={"lever_arm": (("point",), p["h0"] * (1.0 + p["d"]), {"units": "a", "long_name": "h(a)/a"})})
 
 
