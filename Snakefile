@@ -27,10 +27,10 @@ include: "workflow/rules/law.smk"
 include: "workflow/rules/fastlaw.smk"
 include: "workflow/rules/dvorkin.smk"
 include: "workflow/rules/dem.smk"
+include: "workflow/rules/compare.smk"
 include: "workflow/rules/figures.smk"
 include: "workflow/rules/claims.smk"
 include: "workflow/rules/report.smk"
-include: "workflow/rules/compare.smk"
 
 
 rule all:

@@ -4,6 +4,26 @@
 
 include: "helpers/adequacy.smk"
 
+FIGURE_TABLE.update(
+    {
+        "fig_adequacy": {"stage": "adequacy", "inputs": ["adequacy/adequacy.nc"],
+                         "claims": ["adequacy-E1-modulus", "adequacy-E2-modulus", "adequacy-thin-layer-h0",
+                                    "adequacy-validity-5pct", "adequacy-validity-1pct"]},
+        "fig_adequacy_tangential": {"stage": "adequacy", "inputs": ["adequacy/tangential.nc"],
+                                    "claims": ["adequacy-tangential-traction-only", "adequacy-tangential-validity-1pct",
+                                               "adequacy-tangential-validity-5pct", "adequacy-tangential-closed-form"]},
+    }
+)
+CLAIMS_TABLE.update(
+    {
+        "adequacy": {"stage": "adequacy", "set": "main", "judge": "stages.adequacy:judge_adequacy_claims",
+                     "inputs": ["adequacy/adequacy.nc"]},
+        "adequacy_tangential": {"stage": "adequacy", "set": "tangential",
+                                "judge": "stages.adequacy:judge_tangential_adequacy_claims",
+                                "inputs": ["adequacy/tangential.nc"]},
+    }
+)
+
 
 rule adequacy_dataset:
     output:

@@ -2,7 +2,15 @@
 # accuracy-versus-cost chart and the replication report.
 
 
+FIGURE_TABLE.update(
+    {
+        "fig_cost": {"stage": "compare", "inputs": ["normal/cost.nc", "tangential/cost.nc", "fastlaw/cost.nc"],
+                     "claims": ["fastlaw-throughput"]},
+    }
+)
+
+
 rule compare:
     input:
         figures_of("compare"),
-        rules.replication_report.output,
+        list(REPORT.values()),

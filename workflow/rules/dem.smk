@@ -1,6 +1,25 @@
 # dem: the contact laws inside a DEM engine (YADE): packing, bridges, loading per law, moduli.
 # YADE runs as a subprocess (`make yade` installs it).
 
+
+FIGURE_TABLE.update(
+    {
+        "fig_dem": {"stage": "dem", "inputs": ["dem/moduli.nc"],
+                    "claims": ["dem-closed-form-5pct", "dem-closed-form-1pct", "dem-law-cost"]},
+        "fig_dem_cement": {"stage": "dem", "inputs": ["dem/cement/moduli.nc"],
+                           "claims": ["dem-cement-dvorkin-5pct", "dem-cement-dvorkin-1pct", "dem-cement-closed-form",
+                                      "dem-cement-effective-medium"]},
+    }
+)
+CLAIMS_TABLE.update(
+    {
+        "dem": {"stage": "dem", "set": "main", "judge": "stages.dem:judge_dem_claims", "inputs": ["dem/moduli.nc"]},
+        "dem_cement": {"stage": "dem", "set": "cement", "judge": "stages.dem:judge_cement_claims",
+                       "inputs": ["dem/cement/moduli.nc"]},
+    }
+)
+
+
 from bindercontact.replication.stages.dem import CEMENT_LAWS as DEM_CEMENT_LAWS
 from bindercontact.replication.stages.dem import LAWS as DEM_LAWS
 from bindercontact.replication.stages.dem import YADE_SCENE

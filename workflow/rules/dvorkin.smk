@@ -2,6 +2,31 @@
 # touching-grain model; the film-to-touching sweep; the sphere-gap solvers' evidence.
 
 
+FIGURE_TABLE.update(
+    {
+        "fig_dvorkin_error": {"stage": "dvorkin", "inputs": ["dvorkin/factors.nc"],
+                              "claims": ["dvorkin-Sn-accuracy", "dvorkin-St-accuracy", "dvorkin-rigid-bond-bound",
+                                         "dvorkin-same-model"]},
+        "fig_dvorkin_touching": {"stage": "dvorkin", "inputs": ["dvorkin/touching.nc"],
+                                 "claims": ["touching-connects", "touching-closed-form-log-decay",
+                                            "touching-binder-term-vanishes", "touching-dvorkin-value"]},
+        "fig_dvorkin_verification": {"stage": "dvorkin", "inputs": ["dvorkin/verification.nc"],
+                                     "claims": ["spheres-convergence", "spheres-film-continuity", "spheres-axis-layer"]},
+    }
+)
+CLAIMS_TABLE.update(
+    {
+        "dvorkin": {"stage": "dvorkin", "set": "main", "judge": "stages.dvorkin:judge_factors_claims",
+                    "inputs": ["dvorkin/factors.nc"]},
+        "dvorkin_touching": {"stage": "dvorkin", "set": "touching", "judge": "stages.dvorkin:judge_touching_claims",
+                             "inputs": ["dvorkin/touching.nc"]},
+        "dvorkin_verification": {"stage": "dvorkin", "set": "verification",
+                                 "judge": "stages.dvorkin:judge_verification_claims",
+                                 "inputs": ["dvorkin/verification.nc"]},
+    }
+)
+
+
 rule dvorkin_factors:
     output:
         nc=f"{RESULTS}/dvorkin/factors.nc",

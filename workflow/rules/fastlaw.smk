@@ -13,6 +13,22 @@
 
 include: "helpers/fastlaw.smk"
 
+FIGURE_TABLE.update(
+    {
+        "fig_fastlaw_validation": {"stage": "fastlaw", "inputs": ["fastlaw/validation.nc"],
+                                   "claims": ["fastlaw-interpolated-accuracy", "fastlaw-interpolated-bound",
+                                              "fastlaw-corrected-accuracy", "fastlaw-corrected-bound"]},
+    }
+)
+CLAIMS_TABLE.update(
+    {
+        "fastlaw": {"stage": "fastlaw", "set": "main", "judge": "stages.fastlaw:judge_fastlaw_claims",
+                    "inputs": ["fastlaw/validation.nc", "fastlaw/slice.nc"]},
+        "fastlaw_cost": {"stage": "fastlaw", "set": "cost", "judge": "stages.fastlaw:judge_cost_claims",
+                         "inputs": ["fastlaw/cost.nc"]},
+    }
+)
+
 
 rule fastlaw_piece:
     wildcard_constraints:

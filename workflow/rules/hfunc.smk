@@ -1,6 +1,20 @@
 # hfunc: H(d) from its defining integral, the fit of eq. (30) and its origin.
 
 
+FIGURE_TABLE.update(
+    {
+        "fig_H": {"stage": "hfunc", "inputs": ["hfunc/H.nc"],
+                  "claims": ["eq30-H0", "eq30-fit-accuracy", "eq30-upper-direction", "eq30-origin"]},
+    }
+)
+CLAIMS_TABLE.update(
+    {
+        "hfunc": {"stage": "hfunc", "set": "main", "judge": "stages.hfunc:judge_hfunc_claims",
+                  "inputs": ["hfunc/H.nc"]},
+    }
+)
+
+
 rule hfunc_dataset:
     output:
         nc=f"{RESULTS}/hfunc/H.nc",

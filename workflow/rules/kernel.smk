@@ -1,6 +1,20 @@
 # kernel: I(k) versus I_a(k), Fig. A1.
 
 
+FIGURE_TABLE.update(
+    {
+        "fig_A1": {"stage": "kernel", "inputs": ["kernel/kernel.nc"],
+                   "claims": ["FigA1-approximation", "A1-bounds", "A4-endpoints"]},
+    }
+)
+CLAIMS_TABLE.update(
+    {
+        "kernel": {"stage": "kernel", "set": "main", "judge": "stages.kernel:judge_kernel_claims",
+                   "inputs": ["kernel/kernel.nc"]},
+    }
+)
+
+
 rule kernel_dataset:
     output:
         nc=f"{RESULTS}/kernel/kernel.nc",

@@ -4,6 +4,22 @@
 # against the rebuild), their validation, the law on the held-out FEM points, its map.
 
 
+FIGURE_TABLE.update(
+    {
+        "fig_model_choice": {"stage": "law", "inputs": ["law/model_choice.nc"],
+                             "claims": ["law-rtol-1pct", "law-rtol-5pct"]},
+    }
+)
+CLAIMS_TABLE.update(
+    {
+        "law_envelope": {"stage": "law", "set": "envelope", "judge": "stages.law:judge_envelope_claims",
+                         "inputs": ["law/envelope_validation.nc"]},
+        "law": {"stage": "law", "set": "main", "judge": "stages.law:judge_contact_law_claims",
+                "inputs": ["law/heldout.nc", "law/model_choice.nc"]},
+    }
+)
+
+
 rule envelope:
     wildcard_constraints:
         problem="normal|tangential",

@@ -4,6 +4,26 @@
 
 include: "helpers/layer.smk"
 
+FIGURE_TABLE.update(
+    {
+        "fig_adequacy_layer": {"stage": "layer", "inputs": ["layer/normal.nc"],
+                               "claims": ["layer-normal-target", "layer-normal-band", "layer-normal-modes"]},
+        "fig_adequacy_layer_tangential": {"stage": "layer", "inputs": ["layer/tangential.nc"],
+                                          "claims": ["layer-tangential-target", "layer-tangential-band",
+                                                     "layer-tangential-modes"]},
+    }
+)
+CLAIMS_TABLE.update(
+    {
+        "layer": {"stage": "layer", "set": "main", "judge": "stages.layer:judge_layer_claims",
+                  "inputs": ["layer/normal.nc"]},
+        "layer_tangential": {"stage": "layer", "set": "tangential", "judge": "stages.layer:judge_layer_tangential_claims",
+                             "inputs": ["layer/tangential.nc"]},
+        "layer_table": {"stage": "layer", "set": "table", "judge": "stages.layer:judge_layer_table_claims",
+                        "inputs": ["layer/table_validation.nc"]},
+    }
+)
+
 
 rule adequacy_layer_chunk:
     output:

@@ -1,6 +1,27 @@
 # normal: normal compliance, eq. (7): the Appendix A scheme and the accurate solver.
 
 
+FIGURE_TABLE.update(
+    {
+        "fig_4": {"stage": "normal", "inputs": ["normal/sweep.nc"],
+                  "claims": ["Fig4-agreement", "eq31-upper-bound", "eq39-lower-bound", "eq44-best-between-bounds"]},
+        "fig_normal_convergence": {"stage": "normal", "inputs": ["normal/convergence.nc"],
+                                   "claims": ["FigA-numerics-exact", "A-stability", "conclusions-singularity-care"]},
+        "fig_stability": {"stage": "normal", "inputs": ["normal/stability.nc"], "claims": []},
+    }
+)
+CLAIMS_TABLE.update(
+    {
+        "normal": {"stage": "normal", "set": "main", "judge": "stages.normal:judge_sweep_claims",
+                   "inputs": ["normal/sweep.nc"]},
+        "normal_scheme": {"stage": "normal", "set": "scheme", "judge": "stages.normal:judge_scheme_claims",
+                          "inputs": ["normal/sweep.nc", "normal/convergence.nc"]},
+        "normal_errata": {"stage": "normal", "set": "errata", "judge": "stages.normal:judge_errata_claims",
+                          "inputs": ["normal/errata.nc"]},
+    }
+)
+
+
 rule normal_sweep_chunk:
     output:
         nc=f"{RESULTS}/normal/chunks/sweep_d{{index}}.nc",

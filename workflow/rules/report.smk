@@ -9,9 +9,7 @@ rule replication_report:
         findings=package_file("data", "report.yaml"),
         templates=[package_file("templates", name) for name in ("report.html.j2", "report.md.j2")],
     output:
-        md=f"{RESULTS}/report/replication.md",
-        html=f"{RESULTS}/report/replication.html",
-        ledger=f"{RESULTS}/report/claims.json",
+        **REPORT,
     params:
         stages=STAGES,
         figures={name: {"stage": f["stage"], "claims": f["claims"]} for name, f in FIGURE_TABLE.items()},

@@ -1,6 +1,28 @@
 # tangential: eq. (12) as posed (scalar) and the full Cerruti (vector) model.
 
 
+FIGURE_TABLE.update(
+    {
+        "fig_4_tangential": {"stage": "tangential", "inputs": ["tangential/sweep.nc"],
+                             "claims": ["Fig4-tangential-agreement", "eq35-upper-bound", "eq41-lower-bound",
+                                        "eq45-best-between-bounds"]},
+        "fig_coupling": {"stage": "tangential", "inputs": ["tangential/coupling.nc"], "claims": ["eq12-nu-squared"]},
+    }
+)
+CLAIMS_TABLE.update(
+    {
+        "tangential": {"stage": "tangential", "set": "main", "judge": "stages.tangential:judge_sweep_claims",
+                       "inputs": ["tangential/sweep.nc"]},
+        "tangential_coupling": {"stage": "tangential", "set": "coupling",
+                                "judge": "stages.tangential:judge_coupling_claims",
+                                "inputs": ["tangential/coupling.nc"]},
+        "tangential_derivation": {"stage": "tangential", "set": "derivation",
+                                  "judge": "stages.tangential:judge_derivation_claims",
+                                  "inputs": ["tangential/derivation.nc"]},
+    }
+)
+
+
 rule tangential_sweep_chunk:
     output:
         nc=f"{RESULTS}/tangential/chunks/sweep_d{{index}}.nc",
