@@ -1,6 +1,7 @@
 # bindercontact: executable replication of Zhu, Chang & Rish (1996).
 # `snakemake --cores 2` rebuilds everything; `snakemake --cores 2 hfunc` one stage.
 import sys
+from pathlib import Path
 
 from bindercontact.replication.config import ConfigError, check_config
 
@@ -9,7 +10,7 @@ configfile: "config/config.yaml"
 
 
 try:
-    check_config(config, workflow.source_path("workflow/schemas/config.schema.yaml"))
+    check_config(config, Path(workflow.basedir) / "workflow" / "schemas")
 except ConfigError as err:
     sys.exit(f"bindercontact: {err}")
 
@@ -21,14 +22,15 @@ include: "workflow/rules/bounds.smk"
 include: "workflow/rules/normal.smk"
 include: "workflow/rules/tangential.smk"
 include: "workflow/rules/adequacy.smk"
-include: "workflow/rules/layer_table.smk"
+include: "workflow/rules/layer.smk"
+include: "workflow/rules/law.smk"
 include: "workflow/rules/fastlaw.smk"
 include: "workflow/rules/dvorkin.smk"
 include: "workflow/rules/dem.smk"
+include: "workflow/rules/compare.smk"
 include: "workflow/rules/figures.smk"
 include: "workflow/rules/claims.smk"
 include: "workflow/rules/report.smk"
-include: "workflow/rules/compare.smk"
 
 
 rule all:

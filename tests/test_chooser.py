@@ -65,7 +65,7 @@ def test_at_one_percent_the_tabulated_layer_model_serves_inside_the_box(law, mod
     r = law(modulus, 0.2, second, h0=H0, d=0.25, a=A, nu2=NU2, rtol=0.01)
     assert np.all(r.model == "layer_interpolated") and np.all(np.isnan(r.bounds["layer"]))
     f = li.normal_compliance_with_bound if law is cl.normal else li.tangential_compliance_with_bound
-    C, bound = f(modulus, 0.2, second, H0, 0.25, A, NU2)
+    C, bound = f(modulus, 0.2, second, h0=H0, d=0.25, a=A, nu2=NU2)
     np.testing.assert_array_equal(r.compliance, C)
     np.testing.assert_array_equal(r.error, bound)
 
@@ -123,7 +123,7 @@ def test_rtol_one_percent_is_within_one_percent_of_fem():
     h0, nu2, ratio, d, nu1 = 0.2, 0.4, 0.5, 0.6, 0.3
     M2 = float(moduli.constrained_modulus(1.0, nu2))
     r = cl.normal(ratio * M2, nu1, M2, h0=h0, d=d, a=1.0, nu2=nu2, rtol=0.01, allow_fem=True)
-    C_fem, err = fem.normal_compliance_with_error(ratio * M2, nu1, 1.0, nu2, h0, d, 1.0)
+    C_fem, err = fem.normal_compliance_with_error(ratio * M2, nu1, 1.0, nu2, h0=h0, d=d, a=1.0)
     assert abs(float(r.compliance) / float(C_fem) - 1.0) <= 0.01 - float(err)
 
 

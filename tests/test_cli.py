@@ -135,13 +135,13 @@ def test_fast_laws_with_their_bounds(capsys, argv):
     law = run_json(capsys, argv)
     problem = argv[0]
     args = [law["inputs"][k] for k in (("E1", "nu1", "E2") if problem == "normal" else ("G1", "nu1", "G2"))]
-    args += [law["inputs"]["h0"], law["inputs"]["d"], law["inputs"]["a"]]
+    joint = {k: law["inputs"][k] for k in ("h0", "d", "a")}
     compliance = cf.normal_compliance if problem == "normal" else cf.tangential_compliance
     for name, module in (("interpolated", interpolated), ("corrected", corrected)):
-        assert law[name]["compliance"] == float(compliance(*args, estimate=name))
+        assert law[name]["compliance"] == float(compliance(*args, **joint, estimate=name))
         bound = (module.load_table(problem) if name == "interpolated" else module.load_correction(problem)).error_bound
         assert law[name]["error_bound"] == bound
-    exact = law["accurate"]["compliance"] if problem == "normal" else float(tangential.compliance(*args))
+    exact = law["accurate"]["compliance"] if problem == "normal" else float(tangential.compliance(*args, **joint))
     assert abs(law["interpolated"]["compliance"] / exact - 1) <= law["interpolated"]["error_bound"] + 1e-15
     assert abs(law["corrected"]["compliance"] / exact - 1) <= law["corrected"]["error_bound"]
     _, out, _ = run(capsys, argv)
@@ -194,7 +194,7 @@ def test_tangential_closed_forms_and_spring(capsys):
     assert c["best"] == pytest.approx(C1 + C2, rel=1e-14)
     assert c["lower"] == pytest.approx(math.pi / 4 * (1 + d / 2) * X * C1 + C2, rel=1e-14)  # (41)
     assert c["upper"] > c["best"]
-    sol = tangential.solve(G1, nu1, G2, h0, d, a)
+    sol = tangential.solve(G1, nu1, G2, h0=h0, d=d, a=a)
     acc = law["accurate"]
     assert acc["compliance"] == sol.compliance and acc["converged"] is True
     assert acc["tolerance"] == tangential.Resolution().tol

@@ -83,13 +83,13 @@ def test_extreme_cases_of_the_estimates():
     C2 = (1 - nu1**2) / (2 * a * E1)
     # rigid binder: every estimate tends to the punch compliance C2z
     for est in ("best", "lower"):
-        assert cf.normal_compliance(E1, nu1, 1e30, h0, d, a, estimate=est) == pytest.approx(C2, rel=1e-12)
+        assert cf.normal_compliance(E1, nu1, 1e30, h0=h0, d=d, a=a, estimate=est) == pytest.approx(C2, rel=1e-12)
     # rigid particle: best and upper tend to C1z
     E2 = 2e9
     C1 = h0 / (np.pi * a**2 * E2 * np.log1p(d) / d)
     for est in ("best", "upper"):
-        assert cf.normal_compliance(1e40, nu1, E2, h0, d, a, estimate=est) == pytest.approx(C1, rel=1e-12)
-    assert cf.tangential_compliance(1.0, 0.3, 1e30, h0, d, a, estimate="particle") == pytest.approx(
+        assert cf.normal_compliance(1e40, nu1, E2, h0=h0, d=d, a=a, estimate=est) == pytest.approx(C1, rel=1e-12)
+    assert cf.tangential_compliance(1.0, 0.3, 1e30, h0=h0, d=d, a=a, estimate="particle") == pytest.approx(
         (2 - 0.3) / (8 * a))
 
 
@@ -114,7 +114,7 @@ def test_best_estimate_lies_between_bounds(ratio, d, nu1):
 
 def test_vectorized_over_arrays():
     E1 = np.logspace(-2, 2, 5)
-    C = cf.normal_compliance(E1, 0.2, 1.0, 0.25, np.array([[0.0], [0.5]]), a=1.0)
+    C = cf.normal_compliance(E1, 0.2, 1.0, h0=0.25, d=np.array([[0.0], [0.5]]), a=1.0)
     assert C.shape == (2, 5)
 
 

@@ -62,7 +62,7 @@ def test_conversions_are_inverse_and_scale_free():
     lam, alpha, R = 0.3, 0.2, 3.0
     for E1, nu1 in ((96.0, 0.064), (10.0, 0.35)):
         E2 = lam * np.pi * E1 / (2 * (1 - nu1**2))
-        Sn = D.normal_factor(spheres.normal_compliance(E1, nu1, E2, R, alpha * R), R, E2)
+        Sn = D.normal_factor(spheres.normal_compliance(E1, nu1, E2, R=R, a=alpha * R), R, E2)
         assert float(Sn) == pytest.approx(float(D.exact_normal_factor(lam, alpha)[0]), rel=1e-12)
 
 

@@ -88,7 +88,7 @@ def test_error_estimate_bounds_the_true_error():
 @pytest.mark.parametrize("h0, a, G2", [(0.25, 1.0, 1.0), (0.04, 2.0, 3.0)])
 def test_rigid_particle_flat_binder_nu2_zero_is_exactly_C1z(h0, a, G2):
     # nu2 = 0, d = 0: the layer is in uniaxial strain, a linear field that P2 represents exactly
-    C = fem.normal_compliance(np.inf, 0.2, G2, 0.0, h0, 0.0, a)
+    C = fem.normal_compliance(np.inf, 0.2, G2, 0.0, h0=h0, d=0.0, a=a)
     assert C == pytest.approx(h0 / (np.pi * a**2 * 2 * G2), rel=1e-12)
 
 
@@ -96,7 +96,7 @@ def test_rigid_particle_curved_binder_nu2_zero_tends_to_C1z():
     d = 0.5
     X = np.log1p(d) / d
     h0 = np.array([0.1, 0.05, 0.02])
-    C = fem.normal_compliance(np.inf, 0.2, 1.0, 0.0, h0, d, a=1.0)
+    C = fem.normal_compliance(np.inf, 0.2, 1.0, 0.0, h0=h0, d=d, a=1.0)
     err = np.abs(C / (h0 / (np.pi * 2.0 * X)) - 1)
     assert err[0] > err[1] > err[2]
     assert err[2] < 1e-6
@@ -105,20 +105,21 @@ def test_rigid_particle_curved_binder_nu2_zero_tends_to_C1z():
 def test_stiff_binder_joint_is_the_bonded_punch():
     E1, nu1 = 1.0, 0.2
     G2 = 1e4 * E1
-    C = fem.normal_compliance(E1, nu1, G2, 0.3, 0.05, 0.0, a=1.0)
+    C = fem.normal_compliance(E1, nu1, G2, 0.3, h0=0.05, d=0.0, a=1.0)
     binder = 0.05 / (np.pi * fem.constrained_modulus(G2, 0.3))
     assert binder < 1e-5 * C
     assert C == pytest.approx(fem.bonded_punch_compliance(E1, nu1, a=1.0), rel=1e-4)
 
 
 def test_truncation_radius_converges():
-    args = (3.0, 0.2, 1.0, 0.3, 0.25, 0.25, 1.0)
-    C30, C1000 = (fem.normal_compliance(*args, L=L) for L in (30.0, 1000.0))
+    args = (3.0, 0.2, 1.0, 0.3)
+    joint = dict(h0=0.25, d=0.25, a=1.0)
+    C30, C1000 = (fem.normal_compliance(*args, **joint, L=L) for L in (30.0, 1000.0))
     assert C30 == pytest.approx(C1000, rel=1e-4)
 
 
 def test_joint_solution_fields_and_force_balance():
-    sol = fem.solve(3.0, 0.2, 1.0, 0.3, 0.25, 0.25, a=1.0)
+    sol = fem.solve(3.0, 0.2, 1.0, 0.3, h0=0.25, d=0.25, a=1.0)
     assert abs(sol.force_balance) < 1e-8
     base = sol.points[1] == 0.0
     axis = sol.points[0] == 0.0
@@ -129,24 +130,24 @@ def test_joint_solution_fields_and_force_balance():
 
 
 def test_rigid_particle_fields():
-    sol = fem.solve(np.inf, 0.2, 1.0, 0.3, 0.1, 0.0, a=1.0)
+    sol = fem.solve(np.inf, 0.2, 1.0, 0.3, h0=0.1, d=0.0, a=1.0)
     top = sol.points[1] == 0.1  # gmsh places the nodes of the straight bond exactly
     assert np.all(sol.displacement[1, top] == -1.0) and np.all(sol.displacement[0, top] == 0.0)
     assert set(np.unique(sol.material)) == {"binder"}
 
 
 def test_dimensional_scaling_is_exact():
-    C1 = fem.normal_compliance(3.0, 0.2, 1.0, 0.3, 0.1, 0.2, 1.0, grading=0.35)
-    C2 = fem.normal_compliance(3.0 * 7.0, 0.2, 7.0, 0.3, 0.1 * 2.0, 0.2, 2.0, grading=0.35)
+    C1 = fem.normal_compliance(3.0, 0.2, 1.0, 0.3, h0=0.1, d=0.2, a=1.0, grading=0.35)
+    C2 = fem.normal_compliance(3.0 * 7.0, 0.2, 7.0, 0.3, h0=0.1 * 2.0, d=0.2, a=2.0, grading=0.35)
     assert C2 == pytest.approx(C1 / 14.0, rel=1e-12)
 
 
 def test_vectorized_broadcast_matches_scalar_calls():
     h0 = np.array([[0.05], [0.1]])
     nu2 = np.array([0.0, 0.3])
-    C = fem.normal_compliance(np.inf, 0.2, 1.0, nu2, h0, 0.0, grading=0.35, a=1.0)
+    C = fem.normal_compliance(np.inf, 0.2, 1.0, nu2, h0=h0, d=0.0, grading=0.35, a=1.0)
     assert C.shape == (2, 2)
-    assert C[1, 1] == fem.normal_compliance(np.inf, 0.2, 1.0, 0.3, 0.1, 0.0, grading=0.35, a=1.0)
+    assert C[1, 1] == fem.normal_compliance(np.inf, 0.2, 1.0, 0.3, h0=0.1, d=0.0, grading=0.35, a=1.0)
 
 
 def test_moduli_helpers():

@@ -258,7 +258,7 @@ def test_fast_laws_never_underflow_to_zero(law, a):
     with pytest.raises(ValueError) as err:
         with warnings.catch_warnings():
             warnings.simplefilter("error")
-            law(70e9, 0.2, 2e9, 1e-4, 0.25, a=a)
+            law(70e9, 0.2, 2e9, h0=1e-4, d=0.25, a=a)
     _assert_clear(str(err.value), f"a={a!r}")
 
 
@@ -270,7 +270,7 @@ def test_fem_outside_its_supported_range_is_refused_at_once(solver, changes):
     bound of 3.7e-3 at an error of 6.1e-3), or a solve would take minutes, or gmsh fails."""
     args = LAYER_N | changes
     with pytest.raises(ValueError) as err:
-        solver(*args.values())
+        solver(*list(args.values())[:4], **{k: args[k] for k in ("h0", "d", "a")})
     _assert_clear(str(err.value), "supported range")
 
 
@@ -300,7 +300,7 @@ def test_chooser_at_a_vanishing_d_serves_a_bound_that_holds():
 @pytest.mark.parametrize("E1", [1e6 * 2.4, 1e-9 * 2.4])
 def test_fem_serves_at_the_ends_of_its_supported_stiffness(E1):
     """G1/G2 = 1e6 and 1e-9 (E1 = 2.4 G1 at nu1 = 0.2) on the coarsest allowed mesh: served."""
-    C, est = fem.normal_compliance_with_error(E1, 0.2, 1.0, 0.3, 0.1, 0.0, grading=1.0, a=1.0)
+    C, est = fem.normal_compliance_with_error(E1, 0.2, 1.0, 0.3, h0=0.1, d=0.0, grading=1.0, a=1.0)
     assert np.isfinite(C) and C > 0 and np.isfinite(est)
 
 
@@ -381,8 +381,9 @@ def test_a_point_alone_and_inside_an_array_agree_to_rounding(law):
     n = 50
     args = (10 ** rng.uniform(8, 12, n), rng.uniform(0, 0.4, n), 10 ** rng.uniform(8, 10, n),
             10 ** rng.uniform(-6, -3, n), rng.uniform(0, 0.9, n), 1e-3)
-    together = law(*args)
-    alone = np.array([law(*(x[i] if np.ndim(x) else x for x in args)) for i in range(n)])
+    together = law(*args[:3], h0=args[3], d=args[4], a=args[5])
+    one = [[x[i] if np.ndim(x) else x for x in args] for i in range(n)]
+    alone = np.array([law(*v[:3], h0=v[3], d=v[4], a=v[5]) for v in one])
     assert np.max(np.abs(alone / together - 1.0)) <= 1e-15
 
 
@@ -414,8 +415,8 @@ def test_thin_normal_envelope_covers_fem(nu2, ratio, d, nu1):
     from bindercontact.fastlaw import envelope
     M2 = float(moduli.constrained_modulus(1.0, nu2))
     for h in (5e-3, 1e-3):
-        C_red = float(interpolated.normal_compliance(ratio * M2, nu1, M2, h, d, 1.0))
-        C_fem, est = fem.normal_compliance_with_error(ratio * M2, nu1, 1.0, nu2, h, d, 1.0)
+        C_red = float(interpolated.normal_compliance(ratio * M2, nu1, M2, h0=h, d=d, a=1.0))
+        C_fem, est = fem.normal_compliance_with_error(ratio * M2, nu1, 1.0, nu2, h0=h, d=d, a=1.0)
         error = abs(C_red / float(C_fem) - 1.0) + float(est)
         assert error <= envelope.modelling_bound("normal", h, nu2, ratio, d, nu1)
 
@@ -427,7 +428,7 @@ def test_thin_tangential_envelope_covers_fem(nu2, ratio, d, nu1):
     """The vector model against mode-1 FEM at h0/a = 5e-3 and 1e-3 (the worst measured)."""
     from bindercontact.fastlaw import envelope
     for h in (5e-3, 1e-3):
-        C_red = float(interpolated.tangential_compliance(ratio, nu1, 1.0, h, d, 1.0))
-        C_fem, est = fem.tangential_compliance_with_error(ratio, nu1, 1.0, nu2, h, d, 1.0)
+        C_red = float(interpolated.tangential_compliance(ratio, nu1, 1.0, h0=h, d=d, a=1.0))
+        C_fem, est = fem.tangential_compliance_with_error(ratio, nu1, 1.0, nu2, h0=h, d=d, a=1.0)
         error = abs(C_red / float(C_fem) - 1.0) + float(est)
         assert error <= envelope.modelling_bound("tangential", h, nu2, ratio, d, nu1)

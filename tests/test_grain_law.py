@@ -27,13 +27,14 @@ def test_parabolic_gap_with_film_is_the_papers_joint(d):
     h0 = a * a / (2.0 * R * d)
     law = grain_law.normal_grain_law(E1, NU1, E2, R, a, h0, gap="parabolic")
     assert law.inputs.d == pytest.approx(d, rel=1e-15)
-    assert law.accurate.compliance == pytest.approx(float(normal.compliance(E1, NU1, E2, h0, d, a)), rel=1e-8)
-    assert law.closed_form.best == pytest.approx(float(cf.normal_compliance(E1, NU1, E2, h0, d, a)), rel=1e-12)
+    assert law.accurate.compliance == pytest.approx(float(normal.compliance(E1, NU1, E2, h0=h0, d=d, a=a)), rel=1e-8)
+    assert law.closed_form.best == pytest.approx(float(cf.normal_compliance(E1, NU1, E2, h0=h0, d=d, a=a)), rel=1e-12)
     assert law.dvorkin is None and law.accurate.converged
     law = grain_law.tangential_grain_law(G1, NU1, G2, R, a, h0, gap="parabolic")
-    C_vector = float(tangential.solve(G1, NU1, G2, h0, d, a, model="vector").compliance)
+    C_vector = float(tangential.solve(G1, NU1, G2, h0=h0, d=d, a=a, model="vector").compliance)
     assert law.accurate.compliance == pytest.approx(C_vector, rel=1e-8)
-    assert law.closed_form.best == pytest.approx(float(cf.tangential_compliance(G1, NU1, G2, h0, d, a)), rel=1e-12)
+    assert law.closed_form.best == pytest.approx(float(cf.tangential_compliance(G1, NU1, G2, h0=h0, d=d, a=a)),
+                                                 rel=1e-12)
 
 
 @pytest.mark.parametrize("alpha", [0.05, 0.3])

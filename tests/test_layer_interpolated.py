@@ -7,7 +7,7 @@ from bindercontact import moduli
 from bindercontact.fastlaw import envelope, interpolated
 from bindercontact.fastlaw import layer_interpolated as li
 from bindercontact.replication import reproducibility
-from bindercontact.replication.stages.adequacy import layer_table as lt
+from bindercontact.replication.stages.layer import table as lt
 
 PROBLEMS = ("normal", "tangential")
 
@@ -16,8 +16,8 @@ def _law(problem, h0, nu2, ratio, d, nu1, a=1.0, G2=1.0):
     """(C, bound) of the tabulated law at physical inputs (G2 = 1 unless given)."""
     if problem == "normal":
         M2 = moduli.constrained_modulus(G2, nu2)
-        return li.normal_compliance_with_bound(ratio * M2, nu1, M2, h0 * a, d, a, nu2)
-    return li.tangential_compliance_with_bound(ratio * G2, nu1, G2, h0 * a, d, a, nu2)
+        return li.normal_compliance_with_bound(ratio * M2, nu1, M2, h0=h0 * a, d=d, a=a, nu2=nu2)
+    return li.tangential_compliance_with_bound(ratio * G2, nu1, G2, h0=h0 * a, d=d, a=a, nu2=nu2)
 
 
 @pytest.mark.parametrize("problem", PROBLEMS)
@@ -73,9 +73,9 @@ def test_value_is_reduced_model_times_exp_q_and_scales(problem):
     q = t.q(li.table_coordinates(h0, nu2, ratio, d, nu1, t.nu2_map))
     if problem == "normal":
         M2 = moduli.constrained_modulus(1.0, nu2)
-        C_red = interpolated.normal_compliance(ratio * M2, nu1, M2, h0, d, a=1.0)
+        C_red = interpolated.normal_compliance(ratio * M2, nu1, M2, h0=h0, d=d, a=1.0)
     else:
-        C_red = interpolated.tangential_compliance(ratio, nu1, 1.0, h0, d, a=1.0)
+        C_red = interpolated.tangential_compliance(ratio, nu1, 1.0, h0=h0, d=d, a=1.0)
     np.testing.assert_allclose(C, C_red * np.exp(q), rtol=1e-14)
     # C a G2 depends on the dimensionless inputs only
     C2, b2 = _law(problem, h0, nu2, ratio, d, nu1, a=3e-3, G2=2e9)
@@ -105,11 +105,11 @@ def test_q_is_small_for_thin_binders(problem):
 
 
 def test_broadcasting_and_scalars():
-    C, b = li.normal_compliance_with_bound(10.0, [[0.1], [0.3]], 2.0, [0.05, 0.1, 0.2], 0.3, 1.0, 0.25)
+    C, b = li.normal_compliance_with_bound(10.0, [[0.1], [0.3]], 2.0, h0=[0.05, 0.1, 0.2], d=0.3, a=1.0, nu2=0.25)
     assert C.shape == b.shape == (2, 3)
-    C, b = li.tangential_compliance_with_bound(3.0, 0.2, 1.0, 0.1, 0.3, 1.0, 0.25)
+    C, b = li.tangential_compliance_with_bound(3.0, 0.2, 1.0, h0=0.1, d=0.3, a=1.0, nu2=0.25)
     assert np.ndim(C) == np.ndim(b) == 0 and isinstance(float(C), float)
-    assert li.tangential_compliance(3.0, 0.2, 1.0, 0.1, 0.3, 1.0, 0.25) == C
+    assert li.tangential_compliance(3.0, 0.2, 1.0, h0=0.1, d=0.3, a=1.0, nu2=0.25) == C
 
 
 @pytest.mark.parametrize("kw, name", [({"nu2": 0.5}, "nu2"), ({"h0": -1.0}, "h0"), ({"d": 1.0}, "d"),
@@ -122,4 +122,4 @@ def test_bad_input_names_the_value(kw, name):
 
 def test_shapes_that_do_not_broadcast_are_refused():
     with pytest.raises(ValueError, match="broadcast"):
-        li.tangential_compliance_with_bound(1.0, 0.2, 1.0, [0.1, 0.2], 0.2, 1.0, [0.1, 0.2, 0.3])
+        li.tangential_compliance_with_bound(1.0, 0.2, 1.0, h0=[0.1, 0.2], d=0.2, a=1.0, nu2=[0.1, 0.2, 0.3])

@@ -49,7 +49,7 @@ def test_inside_the_box_one_percent_is_served_at_table_cost():
 
     s = bond_springs(E1, NU1, G2=G2, nu2=NU2, a=A, h0=H0, d=D)
     M2 = moduli.constrained_modulus(G2, NU2)
-    Cn, bn = li.normal_compliance_with_bound(E1, NU1, M2, H0, D, A, NU2)
+    Cn, bn = li.normal_compliance_with_bound(E1, NU1, M2, h0=H0, d=D, a=A, nu2=NU2)
     served = s.kn_model == "layer_interpolated"
     assert served.all()
     np.testing.assert_array_equal(s.kn, 0.5 / Cn)
@@ -118,8 +118,8 @@ def test_sphere_gap_springs_are_the_solvers_once_per_distinct_contact():
     M2 = float(moduli.constrained_modulus(1e7, 0.4))
     G1 = float(moduli.shear_modulus(E1, NU1))
     for i in range(4):
-        assert s.kn[i] == 0.5 / spheres.solve_normal(E1, NU1, M2, R[i], a[i], h0[i]).compliance
-        assert s.ks[i] == 0.5 / spheres.solve_tangential(G1, NU1, 1e7, R[i], a[i], h0[i]).compliance
+        assert s.kn[i] == 0.5 / spheres.solve_normal(E1, NU1, M2, R=R[i], a=a[i], h0=h0[i]).compliance
+        assert s.ks[i] == 0.5 / spheres.solve_tangential(G1, NU1, 1e7, R=R[i], a=a[i], h0=h0[i]).compliance
     assert s.kn[0] == s.kn[2] and np.all(s.kn_model == "sphere_gap") and np.all(np.isnan(s.kn_error))
 
 
@@ -129,10 +129,10 @@ def test_sphere_gap_agrees_with_the_profile_where_both_apply():
     R, a, h0 = 5e-3, 1e-3, 2e-4
     d = a * a / (2 * R * h0)
     M2 = float(moduli.constrained_modulus(5e8, 0.3))
-    C = spheres.solve_normal(E1, NU1, M2, R, a, h0, gap="parabolic").compliance
+    C = spheres.solve_normal(E1, NU1, M2, R=R, a=a, h0=h0, gap="parabolic").compliance
     from bindercontact.fastlaw import interpolated
 
-    assert C == pytest.approx(float(interpolated.normal_compliance(E1, NU1, M2, h0, d, a)), rel=1e-7)
+    assert C == pytest.approx(float(interpolated.normal_compliance(E1, NU1, M2, h0=h0, d=d, a=a)), rel=1e-7)
 
 
 def test_rtol_with_the_sphere_gap_is_refused():
@@ -152,10 +152,10 @@ def test_layer_model_is_continuous_at_d_zero():
     is written in its jump, :mod:`bindercontact.layer.energy`)."""
     from bindercontact.layer import normal as layer
 
-    args = (60e9, 0.0, 1e9, 0.4375, 0.25e-3)
-    C0 = layer.normal_compliance(*args, 0.0, 1e-3)
+    args = (60e9, 0.0, 1e9, 0.4375)
+    C0 = layer.normal_compliance(*args, h0=0.25e-3, d=0.0, a=1e-3)
     for d in (1e-12, 5.5e-282):
-        assert abs(layer.normal_compliance(*args, d, 1e-3) / C0 - 1) < 1e-6
+        assert abs(layer.normal_compliance(*args, h0=0.25e-3, d=d, a=1e-3) / C0 - 1) < 1e-6
 
 
 def test_the_face_imports_no_pipeline_or_fem_package():

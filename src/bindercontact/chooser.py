@@ -243,7 +243,8 @@ def _fem_one_by_one(f, args, problem) -> tuple[np.ndarray, np.ndarray]:
     C, est = np.empty(n), np.empty(n)
     every, start = max(1, n // 20), time.perf_counter()
     for k, i in enumerate(np.lexsort((args[5], args[4] / args[6]))):  # one geometry after another
-        C[i], est[i] = (float(x) for x in f(*(x[i] for x in args)))
+        particle, nu1, G2, nu2, h0, d, a = (x[i] for x in args)
+        C[i], est[i] = (float(x) for x in f(particle, nu1, G2, nu2, h0=h0, d=d, a=a))
         if (k + 1) % every == 0 or k + 1 == n:
             print(f"bindercontact: {k + 1} of {n} FEM solves, {time.perf_counter() - start:.0f} s",
                   file=sys.stderr, flush=True)
@@ -286,6 +287,11 @@ class _Joint:
         """E1/E2 (normal, E2 constrained) or G1/G2: the stiffness ratio of the box."""
         return self.particle / self.binder
 
+    @property
+    def geometry(self) -> dict:
+        """h0, d, a as the laws take them (keyword-only)."""
+        return {"h0": self.h0, "d": self.d, "a": self.a}
+
     def law(self, module, suffix: str = ""):
         """``module``'s ``<problem>_compliance<suffix>``."""
         return getattr(module, f"{self.problem}_compliance{suffix}")
@@ -301,7 +307,7 @@ class _Joint:
 def _joint(problem, particle, nu1, binder, G2, h0, d, a, nu2, nu2_given) -> _Joint:
     """The joint of one load, with the interpolated reduced model and (given nu2) its envelope."""
     reduced = tuple(np.asarray(x) for x in getattr(interpolated, f"{problem}_compliance_with_bound")(
-        particle, nu1, binder, h0, d, a))
+        particle, nu1, binder, h0=h0, d=d, a=a))
     e_m = envelope.modelling_bound(problem, h0 / a, nu2, particle / binder, d, nu1) if nu2_given else None
     return _Joint(problem, particle, nu1, binder, G2, nu2, h0, d, a, reduced, e_m)
 
@@ -314,13 +320,12 @@ def _against_reduced(joint: _Joint, C) -> np.ndarray:
 
 
 def _serve_closed_form(joint: _Joint):
-    C = np.asarray(joint.law(closed_form)(joint.particle, joint.nu1, joint.binder, joint.h0, joint.d, joint.a,
-                                          estimate="best"))
+    C = np.asarray(joint.law(closed_form)(joint.particle, joint.nu1, joint.binder, **joint.geometry, estimate="best"))
     return C, _against_reduced(joint, C)
 
 
 def _serve_corrected(joint: _Joint):
-    C = np.asarray(joint.law(corrected)(joint.particle, joint.nu1, joint.binder, joint.h0, joint.d, joint.a))
+    C = np.asarray(joint.law(corrected)(joint.particle, joint.nu1, joint.binder, **joint.geometry))
     return C, _against_reduced(joint, C)
 
 
@@ -330,13 +335,14 @@ def _serve_interpolated(joint: _Joint):
 
 def _serve_layer_interpolated(joint: _Joint):
     return tuple(np.asarray(x) for x in joint.law(layer_interpolated, "_with_bound")(
-        joint.particle, joint.nu1, joint.binder, joint.h0, joint.d, joint.a, joint.nu2))
+        joint.particle, joint.nu1, joint.binder, **joint.geometry, nu2=joint.nu2))
 
 
 def _serve_layer(joint: _Joint, mask):
     solver = layer.normal_compliance_with_error if joint.problem == "normal" else \
         layer_tangential.tangential_compliance_with_error
-    C, est = solver(*joint.joint_args(mask))
+    particle, nu1, G2, nu2, h0, d, a = joint.joint_args(mask)
+    C, est = solver(particle, nu1, G2, nu2, h0=h0, d=d, a=a)
     return np.asarray(C), envelope.layer_bound(est)
 
 

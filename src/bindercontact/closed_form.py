@@ -235,7 +235,7 @@ def particle_compliance_tangential(G1, nu1, a) -> np.ndarray:
     return (2.0 - nu1) / (8.0 * a * G1)
 
 
-def normal_compliance(E1, nu1, E2, h0, d, a, estimate: str = "best", H_source="integral"):
+def normal_compliance(E1, nu1, E2, *, h0, d, a, estimate: str = "best", H_source="integral"):
     """Normal compliance delta_z/P_z in closed form.
 
     ``estimate``: ``"best"`` C1z + C2z (42); ``"upper"`` C1z + b1 C2z (31);
@@ -249,7 +249,7 @@ def normal_compliance(E1, nu1, E2, h0, d, a, estimate: str = "best", H_source="i
     choice("estimate", estimate, NORMAL_ESTIMATES)
     choice("H_source", H_source, H_SOURCES)
     if estimate in REDUCED_ESTIMATES:
-        return _reduced(estimate).normal_compliance(E1, nu1, E2, h0, d, a)
+        return _reduced(estimate).normal_compliance(E1, nu1, E2, h0=h0, d=d, a=a)
     nu1, h0, d, a = _common(nu1, h0, d, a)
     E1, E2 = positive("E1", E1), positive("E2", E2)
     broadcast(E1=E1, nu1=nu1, E2=E2, h0=h0, d=d, a=a)
@@ -260,7 +260,7 @@ def normal_compliance(E1, nu1, E2, h0, d, a, estimate: str = "best", H_source="i
     return representable_result(C, ("E1", "nu1", "E2", "h0", "d", "a"), (E1, nu1, E2, h0, d, a))
 
 
-def tangential_compliance(G1, nu1, G2, h0, d, a, estimate: str = "best", H_source="integral"):
+def tangential_compliance(G1, nu1, G2, *, h0, d, a, estimate: str = "best", H_source="integral"):
     """Tangential compliance delta_x/P_x in closed form.
 
     ``"best"`` C1x + C2x (43); ``"upper"`` C1x + 2 b1/(2 - nu1) C2x (35);
@@ -272,7 +272,7 @@ def tangential_compliance(G1, nu1, G2, h0, d, a, estimate: str = "best", H_sourc
     choice("estimate", estimate, NORMAL_ESTIMATES)
     choice("H_source", H_source, H_SOURCES)
     if estimate in REDUCED_ESTIMATES:
-        return _reduced(estimate).tangential_compliance(G1, nu1, G2, h0, d, a)
+        return _reduced(estimate).tangential_compliance(G1, nu1, G2, h0=h0, d=d, a=a)
     nu1, h0, d, a = _common(nu1, h0, d, a)
     G1, G2 = positive("G1", G1), positive("G2", G2)
     broadcast(G1=G1, nu1=nu1, G2=G2, h0=h0, d=d, a=a)

@@ -207,18 +207,21 @@ class TangentialLaw:
 
 
 # --------------------------------------------------------------- the laws ---
-def _closed_forms(law, *args) -> ClosedForms:
-    return ClosedForms(**{e: float(law(*args, estimate=e)) for e in ("best", "lower", "upper", "binder", "particle")})
+def _closed_forms(law, moduli3, h0, d, a) -> ClosedForms:
+    """Every closed form of ``law`` at the joint: ``moduli3`` the particle's modulus, its
+    Poisson ratio and the binder's modulus, then the geometry."""
+    return ClosedForms(**{e: float(law(*moduli3, h0=h0, d=d, a=a, estimate=e))
+                          for e in ("best", "lower", "upper", "binder", "particle")})
 
 
-def _fast_laws(problem: str, *args) -> dict[str, FastLaw]:
-    """The interpolated and corrected laws of ``problem`` at ``args`` (as the closed forms')."""
+def _fast_laws(problem: str, moduli3, h0, d, a) -> dict[str, FastLaw]:
+    """The interpolated and corrected laws of ``problem`` at the joint (as :func:`_closed_forms`)."""
     from bindercontact.fastlaw import corrected, interpolated
 
     out = {}
     for name, module in (("interpolated", interpolated), ("corrected", corrected)):
         law = module.normal_compliance_with_bound if problem == "normal" else module.tangential_compliance_with_bound
-        C, bound = law(*args)
+        C, bound = law(*moduli3, h0=h0, d=d, a=a)
         out[name] = FastLaw(compliance=float(C), error_bound=float(bound))
     return out
 
@@ -284,10 +287,10 @@ def normal_law(E1, nu1, E2, *, a, h0, d, nu2=None, with_fem=False) -> NormalLaw:
     nu2 = None if nu2 is None else _scalars("normal", nu2=nu2)[0]
     with_fem = flag("with_fem", with_fem)
     names, values = ("E1", "nu1", "E2", "a", "h0", "d"), (E1, nu1, E2, a, h0, d)
-    closed = _closed_forms(cf.normal_compliance, E1, nu1, E2, h0, d, a)
+    closed = _closed_forms(cf.normal_compliance, (E1, nu1, E2), h0, d, a)
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", ToleranceWarning)
-        C, estimate, converged = normal.compliance_with_error(E1, nu1, E2, h0, d, a)
+        C, estimate, converged = normal.compliance_with_error(E1, nu1, E2, h0=h0, d=d, a=a)
     C = float(representable_result(C, names, values))
     binder = None if nu2 is None else binder_moduli_from_constrained(E2, nu2)
     law = NormalLaw(
@@ -296,7 +299,7 @@ def normal_law(E1, nu1, E2, *, a, h0, d, nu2=None, with_fem=False) -> NormalLaw:
         closed_form=closed,
         accurate=Accurate(compliance=C, error_estimate=float(estimate), tolerance=normal.DEFAULT_RTOL,
                           converged=bool(converged)),
-        **_fast_laws("normal", E1, nu1, E2, h0, d, a),
+        **_fast_laws("normal", (E1, nu1, E2), h0, d, a),
         spring_stiffness=_springs(C, closed.best, names, values),
         interface_shear=interface_shear_indication(nu1, closed.binder, closed.particle),
         binder_moduli=binder,
@@ -308,7 +311,7 @@ def normal_law(E1, nu1, E2, *, a, h0, d, nu2=None, with_fem=False) -> NormalLaw:
         raise ValueError("fem needs nu2, the binder's Poisson ratio (allowed: -1 < nu2 < 0.5)")
     from bindercontact.fem import normal as fem
 
-    C_fem, err = fem.normal_compliance_with_error(E1, nu1, binder.shear, nu2, h0, d, a)
+    C_fem, err = fem.normal_compliance_with_error(E1, nu1, binder.shear, nu2, h0=h0, d=d, a=a)
     C_fem = float(C_fem)
     check = FEMCheck(compliance=C_fem, error_estimate=float(err), error_of_accurate=C / C_fem - 1.0,
                      error_of_best=closed.best / C_fem - 1.0, spring_stiffness=1.0 / (2.0 * C_fem))
@@ -334,10 +337,10 @@ def tangential_law(G1, nu1, G2, *, a, h0, d, model="vector") -> TangentialLaw:
 
     G1, nu1, G2, a, h0, d = _scalars("tangential", G1=G1, nu1=nu1, G2=G2, a=a, h0=h0, d=d)
     names, values = ("G1", "nu1", "G2", "a", "h0", "d"), (G1, nu1, G2, a, h0, d)
-    closed = _closed_forms(cf.tangential_compliance, G1, nu1, G2, h0, d, a)
+    closed = _closed_forms(cf.tangential_compliance, (G1, nu1, G2), h0, d, a)
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", ToleranceWarning)
-        sol = tangential.solve(G1, nu1, G2, h0, d, a, model=model)
+        sol = tangential.solve(G1, nu1, G2, h0=h0, d=d, a=a, model=model)
     C = float(representable_result(sol.compliance, names, values))
     diag = sol.diagnostics
     return TangentialLaw(
@@ -346,6 +349,6 @@ def tangential_law(G1, nu1, G2, *, a, h0, d, model="vector") -> TangentialLaw:
         closed_form=closed,
         accurate=Accurate(compliance=C, error_estimate=float(diag.error_estimate),
                           tolerance=float(diag.resolution["tol"]), converged=bool(diag.converged)),
-        **_fast_laws("tangential", G1, nu1, G2, h0, d, a),
+        **_fast_laws("tangential", (G1, nu1, G2), h0, d, a),
         spring_stiffness=_springs(C, closed.best, names, values),
     )

@@ -127,8 +127,8 @@ def _sphere_gap_springs(E1, nu1, G1, G2, M2, R, a, h0) -> BondSprings:
     with warnings.catch_warnings():
         warnings.simplefilter("error", ToleranceWarning)  # a missed 1e-8 tolerance is an error, not a value
         for k, (e1, n1, g1, g2, m2, r, aa, hh) in enumerate(rows):
-            kn[k] = 0.5 / spheres.solve_normal(e1, n1, m2, r, aa, hh).compliance
-            ks[k] = 0.5 / spheres.solve_tangential(g1, n1, g2, r, aa, hh).compliance
+            kn[k] = 0.5 / spheres.solve_normal(e1, n1, m2, R=r, a=aa, h0=hh).compliance
+            ks[k] = 0.5 / spheres.solve_tangential(g1, n1, g2, R=r, a=aa, h0=hh).compliance
     inverse = inverse.ravel()
     nan = np.full(shape, np.nan)
     model = np.full(shape, "sphere_gap", dtype=object)

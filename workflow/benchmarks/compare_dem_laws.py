@@ -39,10 +39,10 @@ def laws(E1, nu1, G2, nu2, a, h0, d):
         "parallel bond, constrained modulus M2": (M2 * area_over_length, G2 * area_over_length),
         "rigid particles, the profile: C1, eqs. (20), (21)": (0.5 / cf.binder_compliance_normal(M2, h0, d, a),
                                                               0.5 / cf.binder_compliance_tangential(G2, h0, d, a)),
-        "paper's closed form C1 + C2, eqs. (42), (43)": (0.5 / cf.normal_compliance(E1, nu1, M2, h0, d, a),
-                                                         0.5 / cf.tangential_compliance(G1, nu1, G2, h0, d, a)),
-        "reduced model, eq. (7) / (10)-(14)": (0.5 / interpolated.normal_compliance(E1, nu1, M2, h0, d, a),
-                                               0.5 / interpolated.tangential_compliance(G1, nu1, G2, h0, d, a)),
+        "paper's closed form C1 + C2, eqs. (42), (43)": (0.5 / cf.normal_compliance(E1, nu1, M2, h0=h0, d=d, a=a),
+                                                         0.5 / cf.tangential_compliance(G1, nu1, G2, h0=h0, d=d, a=a)),
+        "reduced model, eq. (7) / (10)-(14)": (0.5 / interpolated.normal_compliance(E1, nu1, M2, h0=h0, d=d, a=a),
+                                               0.5 / interpolated.tangential_compliance(G1, nu1, G2, h0=h0, d=d, a=a)),
     }
 
 

@@ -1,5 +1,7 @@
-# Shared settings of the rules: result folders, the stages, and the two registries
-# (figures, claims sets) from which figures.smk and claims.smk generate their rules.
+# Shared settings of the rules: result folders, the stages, the two registries (figures,
+# claims sets) from which figures.smk and claims.smk generate their rules, and the config
+# access that several stages share (section, the Fig. 4 scene). A helper that serves one
+# stage lives in that stage's rule file.
 
 from importlib import resources
 
@@ -19,7 +21,9 @@ STAGES = {
     "normal": "normal compliance",
     "tangential": "tangential compliance",
     "compare": "accuracy against cost",
-    "adequacy": "model adequacy against FEM",
+    "adequacy": "the reduced models against FEM",
+    "layer": "the edge-aware layer model against FEM, and its tables",
+    "law": "the contact law that chooses its model: envelopes and model choice",
     "fastlaw": "fast contact laws: the interpolated law and the corrected closed form",
     "dvorkin": "touching grains and Dvorkin's contact-cement law",
     "dem": "the laws in a DEM packing (YADE)",
@@ -27,128 +31,33 @@ STAGES = {
 
 # Figures: name -> the stage it belongs to, its NetCDF inputs (under results/) and
 # the claims it supports (the report shows it beside them). A figure is drawn by
-# bindercontact.replication.plotting.<name> (or by the "draw" function named, "module:function"
-# in bindercontact.replication) and captioned by workflow/captions/<name>.rst.
-# Adding a figure: a plotting function, a caption and one line here.
-FIGURE_TABLE = {
-    "fig_A1": {"stage": "kernel", "inputs": ["kernel/kernel.nc"],
-               "claims": ["FigA1-approximation", "A1-bounds", "A4-endpoints"]},
-    "fig_H": {"stage": "hfunc", "inputs": ["hfunc/H.nc"],
-              "claims": ["eq30-H0", "eq30-fit-accuracy", "eq30-upper-direction", "eq30-origin"]},
-    "fig_2": {"stage": "bounds", "inputs": ["bounds/b_curves.nc"],
-              "claims": ["Fig2-b1-extreme", "Fig2-b2-extreme", "bound-gap-18-20"]},
-    "fig_4": {"stage": "normal", "inputs": ["normal/sweep.nc"],
-              "claims": ["Fig4-agreement", "eq31-upper-bound", "eq39-lower-bound", "eq44-best-between-bounds"]},
-    "fig_normal_convergence": {"stage": "normal", "inputs": ["normal/convergence.nc"],
-                               "claims": ["FigA-numerics-exact", "A-stability", "conclusions-singularity-care"]},
-    "fig_stability": {"stage": "normal", "inputs": ["normal/stability.nc"], "claims": []},
-    "fig_4_tangential": {"stage": "tangential", "inputs": ["tangential/sweep.nc"],
-                         "claims": ["Fig4-tangential-agreement", "eq35-upper-bound", "eq41-lower-bound",
-                                    "eq45-best-between-bounds"]},
-    "fig_coupling": {"stage": "tangential", "inputs": ["tangential/coupling.nc"], "claims": ["eq12-nu-squared"]},
-    "fig_cost": {"stage": "compare", "inputs": ["normal/cost.nc", "tangential/cost.nc", "fastlaw/cost.nc"],
-                 "claims": ["fastlaw-throughput"]},
-    "fig_adequacy": {"stage": "adequacy", "inputs": ["adequacy/adequacy.nc"],
-                     "claims": ["adequacy-E1-modulus", "adequacy-E2-modulus", "adequacy-thin-layer-h0",
-                                "adequacy-validity-5pct", "adequacy-validity-1pct"]},
-    "fig_adequacy_tangential": {"stage": "adequacy", "inputs": ["adequacy/tangential.nc"],
-                                "claims": ["adequacy-tangential-traction-only", "adequacy-tangential-validity-1pct",
-                                           "adequacy-tangential-validity-5pct", "adequacy-tangential-closed-form"]},
-    "fig_adequacy_layer": {"stage": "adequacy", "inputs": ["adequacy/layer.nc"],
-                           "claims": ["layer-normal-target", "layer-normal-band", "layer-normal-modes"]},
-    "fig_adequacy_layer_tangential": {"stage": "adequacy", "inputs": ["adequacy/layer_tangential.nc"],
-                                      "claims": ["layer-tangential-target", "layer-tangential-band",
-                                                 "layer-tangential-modes"]},
-    "fig_model_choice": {"stage": "adequacy", "inputs": ["adequacy/model_choice.nc"],
-                         "claims": ["law-rtol-1pct", "law-rtol-5pct"]},
-    "fig_fastlaw_validation": {"stage": "fastlaw", "inputs": ["fastlaw/validation.nc"],
-                               "claims": ["fastlaw-interpolated-accuracy", "fastlaw-interpolated-bound",
-                                          "fastlaw-corrected-accuracy", "fastlaw-corrected-bound"]},
-    "fig_dvorkin_error": {"stage": "dvorkin", "inputs": ["dvorkin/factors.nc"],
-                          "draw": "plotting_dvorkin:fig_dvorkin_error",
-                          "claims": ["dvorkin-Sn-accuracy", "dvorkin-St-accuracy", "dvorkin-rigid-bond-bound",
-                                     "dvorkin-same-model"]},
-    "fig_dvorkin_touching": {"stage": "dvorkin", "inputs": ["dvorkin/touching.nc"],
-                             "draw": "plotting_dvorkin:fig_dvorkin_touching",
-                             "claims": ["touching-connects", "touching-closed-form-log-decay",
-                                        "touching-binder-term-vanishes", "touching-dvorkin-value"]},
-    "fig_dvorkin_verification": {"stage": "dvorkin", "inputs": ["dvorkin/verification.nc"],
-                                 "draw": "plotting_dvorkin:fig_dvorkin_verification",
-                                 "claims": ["spheres-convergence", "spheres-film-continuity", "spheres-axis-layer"]},
-    "fig_dem": {"stage": "dem", "inputs": ["dem/moduli.nc"], "draw": "stages.dem:fig_dem",
-                "claims": ["dem-closed-form-5pct", "dem-closed-form-1pct", "dem-law-cost"]},
-    "fig_dem_cement": {"stage": "dem", "inputs": ["dem/cement/moduli.nc"], "draw": "stages.dem:fig_dem_cement",
-                       "claims": ["dem-cement-dvorkin-5pct", "dem-cement-dvorkin-1pct", "dem-cement-closed-form",
-                                  "dem-cement-effective-medium"]},
-}
+# bindercontact.replication.stages.<stage>.figures.<name> and captioned by
+# workflow/captions/<name>.rst. Each stage's rule file registers its own figures at
+# its top; figures.smk generates their rules. Adding a figure: a function in the
+# stage's figures module, a caption and one entry in the stage's rule file.
+FIGURE_TABLE = {}
 
 # Claims sets: file name (results/claims/claims_<name>.json) -> the stage, the set
 # within the stage's ledger (data/claims/<stage>.yaml), the judging function
 # (bindercontact.replication.<module>:<function>) and the NetCDF inputs it reads; the
-# function gets the Datasets in this order, then their paths.
-CLAIMS_TABLE = {
-    "kernel": {"stage": "kernel", "set": "main", "judge": "stages.kernel:judge_kernel_claims",
-               "inputs": ["kernel/kernel.nc"]},
-    "hfunc": {"stage": "hfunc", "set": "main", "judge": "stages.hfunc:judge_hfunc_claims",
-              "inputs": ["hfunc/H.nc"]},
-    "bounds": {"stage": "bounds", "set": "main", "judge": "stages.bounds:judge_bounds_claims",
-               "inputs": ["bounds/b_curves.nc"]},
-    "normal": {"stage": "normal", "set": "main", "judge": "stages.normal:judge_sweep_claims",
-               "inputs": ["normal/sweep.nc"]},
-    "normal_scheme": {"stage": "normal", "set": "scheme", "judge": "stages.normal:judge_scheme_claims",
-                      "inputs": ["normal/sweep.nc", "normal/convergence.nc"]},
-    "normal_errata": {"stage": "normal", "set": "errata", "judge": "stages.normal:judge_errata_claims",
-                      "inputs": ["normal/errata.nc"]},
-    "tangential": {"stage": "tangential", "set": "main", "judge": "stages.tangential:judge_sweep_claims",
-                   "inputs": ["tangential/sweep.nc"]},
-    "tangential_coupling": {"stage": "tangential", "set": "coupling",
-                            "judge": "stages.tangential:judge_coupling_claims",
-                            "inputs": ["tangential/coupling.nc"]},
-    "tangential_derivation": {"stage": "tangential", "set": "derivation",
-                              "judge": "stages.tangential:judge_derivation_claims",
-                              "inputs": ["tangential/derivation.nc"]},
-    "adequacy": {"stage": "adequacy", "set": "main", "judge": "stages.adequacy:judge_adequacy_claims",
-                 "inputs": ["adequacy/adequacy.nc"]},
-    "adequacy_layer": {"stage": "adequacy", "set": "layer", "judge": "stages.adequacy:judge_layer_claims",
-                       "inputs": ["adequacy/layer.nc"]},
-    "adequacy_layer_tangential": {"stage": "adequacy", "set": "layer_tangential",
-                                  "judge": "stages.adequacy:judge_layer_tangential_claims",
-                                  "inputs": ["adequacy/layer_tangential.nc"]},
-    "adequacy_envelope": {"stage": "adequacy", "set": "envelope", "judge": "stages.adequacy:judge_envelope_claims",
-                          "inputs": ["adequacy/envelope_validation.nc"]},
-    "adequacy_layer_table": {"stage": "adequacy", "set": "layer_table",
-                             "judge": "stages.adequacy:judge_layer_table_claims",
-                             "inputs": ["adequacy/layer_table_validation.nc"]},
-    "adequacy_law": {"stage": "adequacy", "set": "law", "judge": "stages.adequacy:judge_contact_law_claims",
-                     "inputs": ["adequacy/law_heldout.nc", "adequacy/model_choice.nc"]},
-    "adequacy_tangential": {"stage": "adequacy", "set": "tangential",
-                            "judge": "stages.adequacy:judge_tangential_adequacy_claims",
-                            "inputs": ["adequacy/tangential.nc"]},
-    "fastlaw": {"stage": "fastlaw", "set": "main", "judge": "stages.fastlaw:judge_fastlaw_claims",
-                "inputs": ["fastlaw/validation.nc", "fastlaw/slice.nc"]},
-    "fastlaw_cost": {"stage": "fastlaw", "set": "cost", "judge": "stages.fastlaw:judge_cost_claims",
-                     "inputs": ["fastlaw/cost.nc"]},
-    "dvorkin": {"stage": "dvorkin", "set": "main", "judge": "stages.dvorkin:judge_factors_claims",
-                "inputs": ["dvorkin/factors.nc"]},
-    "dvorkin_touching": {"stage": "dvorkin", "set": "touching", "judge": "stages.dvorkin:judge_touching_claims",
-                         "inputs": ["dvorkin/touching.nc"]},
-    "dvorkin_verification": {"stage": "dvorkin", "set": "verification",
-                             "judge": "stages.dvorkin_verification:judge_verification_claims",
-                             "inputs": ["dvorkin/verification.nc"]},
-    "dem": {"stage": "dem", "set": "main", "judge": "stages.dem:judge_dem_claims", "inputs": ["dem/moduli.nc"]},
-    "dem_cement": {"stage": "dem", "set": "cement", "judge": "stages.dem:judge_cement_claims",
-                   "inputs": ["dem/cement/moduli.nc"]},
+# function gets the Datasets in this order, then their paths. Each stage's rule file
+# registers its own claims sets at its top; claims.smk generates their rules.
+CLAIMS_TABLE = {}
+
+
+# The replication report's files (report.smk; the compare stage's target names them).
+REPORT = {
+    "md": f"{RESULTS}/report/replication.md",
+    "html": f"{RESULTS}/report/replication.html",
+    "ledger": f"{RESULTS}/report/claims.json",
 }
 
-
-# The layer model's tables (layer_table.smk).
-LAYER_TABLE = f"{RESULTS}/adequacy/layer_table"
-LAYER_TABLE_AXES = ("h0_over_a", "nu2", "log10_ratio", "d", "nu1")
-
-
-def layer_table_counts(problem):
-    """Nodes per axis of ``problem``'s table, in the table's axis order."""
-    return [config["layer_table"]["counts"][problem][k] for k in LAYER_TABLE_AXES]
+# The stages' result folders that their rule files name.
+LAYER = f"{RESULTS}/layer"
+LAYER_TABLE = f"{LAYER}/table"
+LAW = f"{RESULTS}/law"
+FASTLAW = f"{RESULTS}/fastlaw"
+FASTLAW_TABLES = f"{FASTLAW}/tables"
 
 
 def package_file(*parts):
@@ -173,19 +82,15 @@ def claims_of(stage):
     return [f"{CLAIMS}/claims_{name}.json" for name, c in CLAIMS_TABLE.items() if c["stage"] == stage]
 
 
-def rule_resources(name):
-    """The cluster resources of a heavy rule (config section `resources`)."""
-    return config["resources"][name]
-
-
 def plot_style():
     """Figure-only settings: changing them reruns figure rules and nothing else."""
     return section("plot")
 
 
 def section(name):
-    """A config section with keys in sorted order, so that reordering keys in a
-    config file does not look like a change of parameters to Snakemake."""
+    """A config section, named by its dotted path (``"adequacy.map"``), with keys in
+    sorted order, so that reordering keys in a config file does not look like a change
+    of parameters to Snakemake."""
 
     def ordered(value):
         if isinstance(value, dict):
@@ -194,11 +99,14 @@ def section(name):
             return [ordered(v) for v in value]
         return value
 
-    return ordered(config[name])
+    node = config
+    for key in name.split("."):
+        node = node[key]
+    return ordered(node)
 
 
 def scene():
-    """The Fig. 4 scene's h0/a and nu1, which stages 4-6 and the adequacy stage share."""
+    """The Fig. 4 scene's h0/a and nu1, which normal, tangential and adequacy share."""
     return {"h0_over_a": config["scene"]["h0_over_a"], "nu1": config["scene"]["nu1"]}
 
 
@@ -209,81 +117,4 @@ def scene_params(name):
 
 def sweep_chunk_cfg(name, index):
     """One chunk of a stage's Fig. 4 sweep: the stage's sweep settings at one value of d."""
-    return section(name) | scene() | {"d_values": [config["scene"]["d"][int(index)]]}
-
-
-def map_chunk_cfg(index):
-    """One chunk of the larger FEM map: one value of h0/a."""
-    cfg = section("adequacy_map") | {"nu1": config["scene"]["nu1"]}
-    return cfg | {"h0": [cfg["h0"][int(index)]]}
-
-
-# fastlaw: the result folders, the table layouts and the jobs of the full table rebuild.
-FASTLAW = f"{RESULTS}/fastlaw"
-FASTLAW_TABLES = f"{FASTLAW}/tables"
-FASTLAW_PROBLEMS = ("normal", "tangential")
-
-
-def fastlaw_table_cfg(problem):
-    """The config of one table (fastlaw.tables.<problem>), keys sorted."""
-    return section("fastlaw")["tables"][problem]
-
-
-def fastlaw_check_layout():
-    """Each table has one more edge than pieces; the slice names pieces that exist."""
-    for problem in FASTLAW_PROBLEMS:
-        table = fastlaw_table_cfg(problem)
-        pieces = len(table["pieces"])
-        if len(table["edges"]) != pieces + 1:
-            sys.exit(f"bindercontact: invalid configuration:\n  fastlaw.tables.{problem}.edges has "
-                     f"{len(table['edges'])} values (allowed: one more than its {pieces} pieces)")
-        bad = [i for i in config["fastlaw"]["slice"][problem] if i >= pieces]
-        if bad:
-            sys.exit(f"bindercontact: invalid configuration:\n  fastlaw.slice.{problem} = {bad} is not "
-                     f"allowed (allowed: piece indices below {pieces})")
-
-
-fastlaw_check_layout()
-
-
-def fastlaw_piece_cfg(problem, index):
-    """Piece `index` of a table: its two edges, its node counts, the solver resolution."""
-    table, i = fastlaw_table_cfg(problem), int(index)
-    return {"problem": problem, "index": i, "edges": table["edges"][i:i + 2], "nodes": table["pieces"][i],
-            "resolution": table["resolution"]}
-
-
-def fastlaw_pieces(problem, indices=None):
-    """The piece files of a table (every piece, or those listed)."""
-    if indices is None:
-        indices = range(len(config["fastlaw"]["tables"][problem]["pieces"]))
-    return [f"{FASTLAW_TABLES}/pieces/{problem}_{i}.nc" for i in indices]
-
-
-def fastlaw_sets(problem):
-    """The validation sets of a table: name -> points (random boxes; the corners at the edges)."""
-    validation = fastlaw_table_cfg(problem)["validation"]
-    corners = validation["corners"] | {"edges": fastlaw_table_cfg(problem)["edges"]}
-    return validation["boxes"] | {"corners": corners}
-
-
-def fastlaw_set_size(spec):
-    return spec["n"] if "n" in spec else len(spec["edges"]) * len(spec["d"]) * len(spec["nu1"])
-
-
-def fastlaw_references(problem):
-    """The reference chunk files of a table's validation design, set by set."""
-    size = fastlaw_table_cfg(problem)["validation"]["chunk_points"]
-    return [f"{FASTLAW_TABLES}/reference/{problem}_{name}_{c}.nc"
-            for name, spec in fastlaw_sets(problem).items()
-            for c in range(-(-fastlaw_set_size(spec) // size))]
-
-
-def fastlaw_reference_cfg(problem, name, chunk):
-    validation = fastlaw_table_cfg(problem)["validation"]
-    return {"problem": problem, "name": name, "chunk": int(chunk), "chunk_points": validation["chunk_points"],
-            "points": fastlaw_sets(problem)[name], "reference": validation["reference"]}
-
-
-def fastlaw_samples_cfg(problem):
-    return {"problem": problem} | section("fastlaw")["corrected"][problem]
+    return section(name) | scene() | {"d": [config["scene"]["d"][int(index)]]}

@@ -1,14 +1,34 @@
 # tangential: eq. (12) as posed (scalar) and the full Cerruti (vector) model.
 
 
+FIGURE_TABLE.update(
+    {
+        "fig_4_tangential": {"stage": "tangential", "inputs": ["tangential/sweep.nc"],
+                             "claims": ["Fig4-tangential-agreement", "eq35-upper-bound", "eq41-lower-bound",
+                                        "eq45-best-between-bounds"]},
+        "fig_coupling": {"stage": "tangential", "inputs": ["tangential/coupling.nc"], "claims": ["eq12-nu-squared"]},
+    }
+)
+CLAIMS_TABLE.update(
+    {
+        "tangential": {"stage": "tangential", "set": "main", "judge": "stages.tangential:judge_sweep_claims",
+                       "inputs": ["tangential/sweep.nc"]},
+        "tangential_coupling": {"stage": "tangential", "set": "coupling",
+                                "judge": "stages.tangential:judge_coupling_claims",
+                                "inputs": ["tangential/coupling.nc"]},
+        "tangential_derivation": {"stage": "tangential", "set": "derivation",
+                                  "judge": "stages.tangential:judge_derivation_claims",
+                                  "inputs": ["tangential/derivation.nc"]},
+    }
+)
+
+
 rule tangential_sweep_chunk:
     output:
         nc=f"{RESULTS}/tangential/chunks/sweep_d{{index}}.nc",
     params:
         builder="stages.tangential:sweep_dataset",
-        cfg=lambda wildcards: sweep_chunk_cfg("tangential", wildcards.index),
-    resources:
-        **rule_resources("tangential_sweep_chunk"),
+        cfg=lambda wildcards: sweep_chunk_cfg("tangential.sweep", wildcards.index),
     log:
         f"{LOGS}/tangential_sweep_chunk_{{index}}.log",
     conda:
@@ -27,7 +47,7 @@ rule tangential_sweep:
         nc=f"{RESULTS}/tangential/sweep.nc",
     params:
         dim="d",
-        cfg={"scene": section("scene"), "tangential": section("tangential")},
+        cfg={"scene": section("scene"), "sweep": section("tangential.sweep")},
     log:
         f"{LOGS}/tangential_sweep.log",
     conda:
@@ -41,9 +61,7 @@ rule tangential_coupling:
         nc=f"{RESULTS}/tangential/coupling.nc",
     params:
         builder="stages.tangential:coupling_dataset",
-        cfg=section("tangential_coupling") | {"h0_over_a": config["scene"]["h0_over_a"]},
-    resources:
-        **rule_resources("tangential_coupling"),
+        cfg=section("tangential.coupling") | {"h0_over_a": config["scene"]["h0_over_a"]},
     log:
         f"{LOGS}/tangential_coupling.log",
     conda:
@@ -57,7 +75,7 @@ rule tangential_derivation:
         nc=f"{RESULTS}/tangential/derivation.nc",
     params:
         builder="stages.tangential:derivation_dataset",
-        cfg=scene_params("tangential_derivation"),
+        cfg=scene_params("tangential.derivation"),
     log:
         f"{LOGS}/tangential_derivation.log",
     conda:
@@ -71,9 +89,7 @@ rule tangential_convergence:
         nc=f"{RESULTS}/tangential/convergence.nc",
     params:
         builder="stages.tangential:convergence_dataset",
-        cfg=section("tangential_convergence"),
-    resources:
-        **rule_resources("tangential_convergence"),
+        cfg=section("tangential.convergence"),
     log:
         f"{LOGS}/tangential_convergence.log",
     conda:
@@ -87,9 +103,7 @@ rule tangential_cost:
         nc=f"{RESULTS}/tangential/cost.nc",
     params:
         builder="stages.tangential:cost_dataset",
-        cfg=section("tangential_cost"),
-    resources:
-        **rule_resources("tangential_cost"),
+        cfg=section("tangential.cost"),
     log:
         f"{LOGS}/tangential_cost.log",
     conda:

@@ -207,7 +207,7 @@ def load_table(problem: str) -> Table:
 
 def _law(problem, reduced, first, nu1, second, h0, d, a, nu2, table):
     table = load_table(problem) if table is None else table
-    C_red = np.asarray(reduced(first, nu1, second, h0, d, a)[0])  # checks every input but nu2
+    C_red = np.asarray(reduced(first, nu1, second, h0=h0, d=d, a=a)[0])  # checks every input but nu2
     nu2 = poisson_ratio("nu2", nu2)
     first, nu1, second, h0, d, a, nu2, C_red = broadcast(first=np.asarray(first, float), nu1=np.asarray(nu1, float),
                                                          second=np.asarray(second, float), h0=np.asarray(h0, float),
@@ -222,7 +222,7 @@ def _law(problem, reduced, first, nu1, second, h0, d, a, nu2, table):
     return C, (bound if bound.ndim else bound[()])
 
 
-def normal_compliance_with_bound(E1, nu1, E2, h0, d, a, nu2, table=None):
+def normal_compliance_with_bound(E1, nu1, E2, *, h0, d, a, nu2, table=None):
     """(C, bound): the layer model's normal compliance delta_z/P_z at closed-form cost.
 
     ``C = C_reduced exp q`` with ``C_reduced`` eq. (7) interpolated
@@ -236,12 +236,12 @@ def normal_compliance_with_bound(E1, nu1, E2, h0, d, a, nu2, table=None):
     return _law("normal", interpolated.normal_compliance_with_bound, E1, nu1, E2, h0, d, a, nu2, table)
 
 
-def normal_compliance(E1, nu1, E2, h0, d, a, nu2):
+def normal_compliance(E1, nu1, E2, *, h0, d, a, nu2):
     """C of :func:`normal_compliance_with_bound`."""
-    return normal_compliance_with_bound(E1, nu1, E2, h0, d, a, nu2)[0]
+    return normal_compliance_with_bound(E1, nu1, E2, h0=h0, d=d, a=a, nu2=nu2)[0]
 
 
-def tangential_compliance_with_bound(G1, nu1, G2, h0, d, a, nu2, table=None):
+def tangential_compliance_with_bound(G1, nu1, G2, *, h0, d, a, nu2, table=None):
     """(C, bound): the layer model's tangential compliance delta_x/P_x at closed-form cost.
 
     ``C = C_reduced exp q`` with ``C_reduced`` the vector model interpolated
@@ -252,6 +252,6 @@ def tangential_compliance_with_bound(G1, nu1, G2, h0, d, a, nu2, table=None):
     return _law("tangential", interpolated.tangential_compliance_with_bound, G1, nu1, G2, h0, d, a, nu2, table)
 
 
-def tangential_compliance(G1, nu1, G2, h0, d, a, nu2):
+def tangential_compliance(G1, nu1, G2, *, h0, d, a, nu2):
     """C of :func:`tangential_compliance_with_bound`."""
-    return tangential_compliance_with_bound(G1, nu1, G2, h0, d, a, nu2)[0]
+    return tangential_compliance_with_bound(G1, nu1, G2, h0=h0, d=d, a=a, nu2=nu2)[0]

@@ -319,7 +319,7 @@ def _one(name: str, x: np.ndarray) -> float:
     return float(np.reshape(x, ()))
 
 
-def solve(E1, nu1, G2, nu2, h0, d, a, **resolution) -> FEMSolution:
+def solve(E1, nu1, G2, nu2, *, h0, d, a, **resolution) -> FEMSolution:
     """Solve one joint by FEM; see the module docstring for the model.
 
     E1: particle Young's modulus (``np.inf``: rigid particle); nu1: its Poisson ratio;
@@ -367,7 +367,7 @@ def solve_punch(E1, nu1, a, interface="frictionless", **resolution) -> FEMSoluti
 
 
 # ---------------------------------------------------------- public results ----
-def normal_compliance(E1, nu1, G2, nu2, h0, d, a, **resolution) -> np.ndarray:
+def normal_compliance(E1, nu1, G2, nu2, *, h0, d, a, **resolution) -> np.ndarray:
     """Normal compliance C = delta/P of the joint by FEM (paper's convention, delta to z = 0).
 
     Arguments broadcast against each other (one FEM solve per element). E1: particle
@@ -382,11 +382,12 @@ def normal_compliance(E1, nu1, G2, nu2, h0, d, a, **resolution) -> np.ndarray:
     res = resolution_from(**resolution)
     out = np.empty(args[0].size)
     for i in np.lexsort((args[5], args[4] / args[6])):  # one geometry after another: its mesh is reused
-        out[i] = solve(*(x[i] for x in args), **_as_kwargs(res)).compliance
+        E1_i, nu1_i, G2_i, nu2_i, h0_i, d_i, a_i = (x[i] for x in args)
+        out[i] = solve(E1_i, nu1_i, G2_i, nu2_i, h0=h0_i, d=d_i, a=a_i, **_as_kwargs(res)).compliance
     return out.reshape(arrays[0].shape)
 
 
-def normal_compliance_with_error(E1, nu1, G2, nu2, h0, d, a, **resolution):
+def normal_compliance_with_error(E1, nu1, G2, nu2, *, h0, d, a, **resolution):
     """(C, error_estimate): C at the given resolution and the relative estimate |C - C_check|/|C|.
 
     C_check is the compliance on the coarser mesh of grading * sqrt(2) (the
@@ -399,8 +400,8 @@ def normal_compliance_with_error(E1, nu1, G2, nu2, h0, d, a, **resolution):
     """
     res = resolution_from(**resolution)
     coarse = replace(res, grading=min(1.0, res.grading * np.sqrt(2.0)))
-    C = normal_compliance(E1, nu1, G2, nu2, h0, d, a, **_as_kwargs(res))
-    C_coarse = normal_compliance(E1, nu1, G2, nu2, h0, d, a, **_as_kwargs(coarse))
+    C = normal_compliance(E1, nu1, G2, nu2, h0=h0, d=d, a=a, **_as_kwargs(res))
+    C_coarse = normal_compliance(E1, nu1, G2, nu2, h0=h0, d=d, a=a, **_as_kwargs(coarse))
     return C, np.abs(C - C_coarse) / np.abs(C)
 
 

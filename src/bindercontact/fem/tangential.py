@@ -302,7 +302,7 @@ def _solve_balanced(system, K, fixed, nu1, z0):
     return u, f, TF, s, work_far
 
 
-def solve(G1, nu1, G2, nu2, h0, d, a, **resolution) -> TangentialFEMSolution:
+def solve(G1, nu1, G2, nu2, *, h0, d, a, **resolution) -> TangentialFEMSolution:
     """Tangential FEM of one joint (scalars): G1, nu1 the particle's shear modulus (``np.inf``:
     rigid particle) and Poisson ratio, G2, nu2 the binder's, h0, d, a as eq. (1)."""
     require_packages()
@@ -379,7 +379,7 @@ def solve_disc(nu, interface="bonded", **resolution) -> np.ndarray:
 
 
 # ---------------------------------------------------------- public results ----
-def tangential_compliance(G1, nu1, G2, nu2, h0, d, a, **resolution) -> np.ndarray:
+def tangential_compliance(G1, nu1, G2, nu2, *, h0, d, a, **resolution) -> np.ndarray:
     """Tangential compliance C = delta_x/T of the joint by mode-1 FEM (delta_x of one particle's
     far field relative to the mid-plane; centre-to-centre spring 1/(2C)).
 
@@ -398,16 +398,17 @@ def tangential_compliance(G1, nu1, G2, nu2, h0, d, a, **resolution) -> np.ndarra
     kw = {f.name: getattr(res, f.name) for f in fields(Resolution)}
     out = np.empty(G1.size)
     for i in np.lexsort((args[5], args[4] / args[6])):  # one geometry after another: its mesh is reused
-        out[i] = solve(G1[i], *(x[i] for x in args[1:]), **kw).compliance
+        nu1_i, G2_i, nu2_i, h0_i, d_i, a_i = (x[i] for x in args[1:])
+        out[i] = solve(G1[i], nu1_i, G2_i, nu2_i, h0=h0_i, d=d_i, a=a_i, **kw).compliance
     return out.reshape(arrays[0].shape)
 
 
-def tangential_compliance_with_error(G1, nu1, G2, nu2, h0, d, a, **resolution):
+def tangential_compliance_with_error(G1, nu1, G2, nu2, *, h0, d, a, **resolution):
     """(C, relative error estimate |C - C_coarse|/|C|), C_coarse at grading * sqrt(2): the
     convention of :func:`bindercontact.fem.normal.normal_compliance_with_error`."""
     res = resolution_from(**resolution)
     kw = {f.name: getattr(res, f.name) for f in fields(Resolution)}
-    C = tangential_compliance(G1, nu1, G2, nu2, h0, d, a, **kw)
+    C = tangential_compliance(G1, nu1, G2, nu2, h0=h0, d=d, a=a, **kw)
     kw["grading"] = min(1.0, res.grading * np.sqrt(2.0))
-    C_coarse = tangential_compliance(G1, nu1, G2, nu2, h0, d, a, **kw)
+    C_coarse = tangential_compliance(G1, nu1, G2, nu2, h0=h0, d=d, a=a, **kw)
     return C, np.abs(C - C_coarse) / np.abs(C)

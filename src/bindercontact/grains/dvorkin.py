@@ -118,7 +118,7 @@ def exact_normal_factor(Lambda_n, alpha, gap: str = "sphere"):
     """
     Lambda_n, alpha = broadcast(Lambda_n=positive("Lambda_n", Lambda_n), alpha=_ratio(alpha))
     E2 = 0.5 * np.pi * Lambda_n
-    C, err = spheres.normal_compliance_with_error(1.0, 0.0, E2, 1.0, alpha, 0.0, gap)
+    C, err = spheres.normal_compliance_with_error(1.0, 0.0, E2, R=1.0, a=alpha, h0=0.0, gap=gap)
     return normal_factor(C, 1.0, E2), err
 
 
@@ -127,7 +127,7 @@ def exact_shear_factor(Lambda_t, alpha, nu1, gap: str = "sphere"):
     Lambda_t, alpha, nu1 = broadcast(Lambda_t=positive("Lambda_t", Lambda_t), alpha=_ratio(alpha),
                                      nu1=poisson_ratio("nu1", nu1))
     G2 = np.pi * Lambda_t
-    C, err = spheres.tangential_compliance_with_error(1.0, nu1, G2, 1.0, alpha, 0.0, gap)
+    C, err = spheres.tangential_compliance_with_error(1.0, nu1, G2, R=1.0, a=alpha, h0=0.0, gap=gap)
     return shear_factor(C, 1.0, G2), err
 
 

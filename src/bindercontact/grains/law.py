@@ -164,7 +164,7 @@ def _grain_law(problem, solver, particle_term, M1, nu1, M2, R, a, h0, gap, with_
     with_dvorkin = flag("with_dvorkin", with_dvorkin)
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", ToleranceWarning)
-        sol = solver(M1, nu1, M2, R, a, h0, gap=gap)
+        sol = solver(M1, nu1, M2, R=R, a=a, h0=h0, gap=gap)
     C = float(sol.compliance)
     binder = float(spheres.rigid_particle_compliance(M2, R, a, h0, gap))
     names, values = (moduli[0], "nu1", moduli[1], "R", "a", "h0"), (M1, nu1, M2, R, a, h0)

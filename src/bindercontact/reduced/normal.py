@@ -210,7 +210,7 @@ def _compliance_from_moment(Q, E1, nu1, a):
     return representable_result(C, ("E1", "nu1", "a"), (E1, nu1, a))
 
 
-def compliance_from_operator(op: DiscreteOperator, E1, nu1, E2, h0, d, a) -> np.ndarray:
+def compliance_from_operator(op: DiscreteOperator, E1, nu1, E2, *, h0, d, a) -> np.ndarray:
     """C = delta_z/P_z from a given discretization (no error control)."""
     E1, nu1, E2, h0, d, a = _inputs(E1, nu1, E2, h0, d, a)
     Q = load_moment(op, binder_parameter(E1, nu1, E2, h0, a), d)
@@ -231,7 +231,7 @@ def _check_tolerance(estimate, rtol, strict):
     return ~bad
 
 
-def compliance_with_error(E1, nu1, E2, h0, d, a, method: str = "accurate", **resolution):
+def compliance_with_error(E1, nu1, E2, *, h0, d, a, method: str = "accurate", **resolution):
     """(C, error_estimate, converged): C of :func:`compliance` with its self-check.
 
     ``error_estimate`` is the relative estimate ``|C - C_check|/|C|``, C the value
@@ -265,7 +265,7 @@ def compliance_with_error(E1, nu1, E2, h0, d, a, method: str = "accurate", **res
     return _compliance_from_moment(Q_ref, E1, nu1, a), estimate, converged
 
 
-def compliance(E1, nu1, E2, h0, d, a, method: str = "accurate", **resolution) -> np.ndarray:
+def compliance(E1, nu1, E2, *, h0, d, a, method: str = "accurate", **resolution) -> np.ndarray:
     r"""Normal compliance C = delta_z/P_z of eqs. (7), (9), vectorized over broadcast inputs.
 
     Parameters: ``E1`` particle Young's modulus, ``nu1`` its Poisson ratio
@@ -283,8 +283,8 @@ def compliance(E1, nu1, E2, h0, d, a, method: str = "accurate", **resolution) ->
     """
     choice("method", method, METHODS)
     if method == "accurate":
-        return compliance_with_error(E1, nu1, E2, h0, d, a, method, **resolution)[0]
-    return compliance_from_operator(operator(method, **resolution), E1, nu1, E2, h0, d, a)
+        return compliance_with_error(E1, nu1, E2, h0=h0, d=d, a=a, method=method, **resolution)[0]
+    return compliance_from_operator(operator(method, **resolution), E1, nu1, E2, h0=h0, d=d, a=a)
 
 
 @dataclass(frozen=True, eq=False)
@@ -314,7 +314,7 @@ class NormalSolution:
     wall_time: float
 
 
-def solve(E1, nu1, E2, h0, d, a, method: str = "accurate", **resolution) -> NormalSolution:
+def solve(E1, nu1, E2, *, h0, d, a, method: str = "accurate", **resolution) -> NormalSolution:
     """Solve eq. (7) at one parameter point; the pressure profile and diagnostics.
 
     Scalar inputs only (see :func:`compliance` for the parameters). For
@@ -327,7 +327,7 @@ def solve(E1, nu1, E2, h0, d, a, method: str = "accurate", **resolution) -> Norm
             f"solve() got arrays of shape {values[0].shape} (allowed: scalars; use compliance() for arrays)"
         )
     E1, nu1, E2, h0, d, a = (float(v) for v in values)
-    C, est, conv = compliance_with_error(E1, nu1, E2, h0, d, a, method, **resolution)
+    C, est, conv = compliance_with_error(E1, nu1, E2, h0=h0, d=d, a=a, method=method, **resolution)
     res = _resolution(method, resolution)
     op = accurate_operator(**_accurate_pair(res)[1]) if method == "accurate" else _paper_op(method, res)
     eps = float(binder_parameter(E1, nu1, E2, h0, a))

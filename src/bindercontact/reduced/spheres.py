@@ -366,7 +366,8 @@ def _scalars(**values):
     return {name: scalar(name, value, "use the *_compliance functions") for name, value in values.items()}
 
 
-def solve_normal(E1, nu1, E2, R, a, h0=0.0, gap: str = "sphere", resolution=None, check: bool = True) -> SphereSolution:
+def solve_normal(E1, nu1, E2, *, R, a, h0=0.0, gap: str = "sphere", resolution=None,
+                 check: bool = True) -> SphereSolution:
     """Solve the normal sphere-gap problem at one point (scalars); see the module docstring."""
     v = _scalars(E1=positive("E1", E1), nu1=poisson_ratio("nu1", nu1), E2=positive("E2", E2))
     R, a, h0 = (float(t) for t in checked_geometry(*_scalars(R=R, a=a, h0=h0).values(), gap))
@@ -378,7 +379,7 @@ def solve_normal(E1, nu1, E2, R, a, h0=0.0, gap: str = "sphere", resolution=None
                   f"E1/E2 = {E1 / E2:.3g}, a/R = {a / R:.3g}, h0/a = {h0 / a:.3g}, gap = {gap}")
 
 
-def solve_tangential(G1, nu1, G2, R, a, h0=0.0, gap: str = "sphere", resolution=None,
+def solve_tangential(G1, nu1, G2, *, R, a, h0=0.0, gap: str = "sphere", resolution=None,
                      check: bool = True) -> SphereSolution:
     """Solve the tangential (vector) sphere-gap problem at one point (scalars)."""
     v = _scalars(G1=positive("G1", G1), nu1=poisson_ratio("nu1", nu1), G2=positive("G2", G2))
@@ -395,12 +396,13 @@ def _broadcast_solve(solver, names, values, gap):
     arrays = broadcast(**{k: as_float_array(k, v) for k, v in checked.items()})
     C, err = np.empty(arrays[0].shape), np.empty(arrays[0].shape)
     for idx in np.ndindex(C.shape):
-        sol = solver(*(float(arr[idx]) for arr in arrays), gap=gap)
+        E1_i, nu1_i, E2_i, R_i, a_i, h0_i = (float(arr[idx]) for arr in arrays)
+        sol = solver(E1_i, nu1_i, E2_i, R=R_i, a=a_i, h0=h0_i, gap=gap)
         C[idx], err[idx] = sol.compliance, sol.error_estimate
     return (C, err) if C.ndim else (C[()], err[()])
 
 
-def normal_compliance_with_error(E1, nu1, E2, R, a, h0=0.0, gap: str = "sphere"):
+def normal_compliance_with_error(E1, nu1, E2, *, R, a, h0=0.0, gap: str = "sphere"):
     """(C_z, relative error estimate) of the sphere-gap normal problem, broadcast over the inputs.
 
     ``E1`` particle Young's modulus, ``nu1`` its Poisson ratio, ``E2`` binder constrained
@@ -412,12 +414,12 @@ def normal_compliance_with_error(E1, nu1, E2, R, a, h0=0.0, gap: str = "sphere")
     return _broadcast_solve(solve_normal, ("E1", "nu1", "E2", "R", "a", "h0"), (E1, nu1, E2, R, a, h0), gap)
 
 
-def normal_compliance(E1, nu1, E2, R, a, h0=0.0, gap: str = "sphere"):
+def normal_compliance(E1, nu1, E2, *, R, a, h0=0.0, gap: str = "sphere"):
     """Normal compliance C_z = delta_z/P_z of two spheres bonded across a gap (see the _with_error form)."""
-    return normal_compliance_with_error(E1, nu1, E2, R, a, h0, gap)[0]
+    return normal_compliance_with_error(E1, nu1, E2, R=R, a=a, h0=h0, gap=gap)[0]
 
 
-def tangential_compliance_with_error(G1, nu1, G2, R, a, h0=0.0, gap: str = "sphere"):
+def tangential_compliance_with_error(G1, nu1, G2, *, R, a, h0=0.0, gap: str = "sphere"):
     """(C_x, relative error estimate) of the sphere-gap tangential (vector) problem, broadcast.
 
     ``G1`` particle shear modulus, ``nu1`` its Poisson ratio, ``G2`` binder shear modulus;
@@ -427,9 +429,9 @@ def tangential_compliance_with_error(G1, nu1, G2, R, a, h0=0.0, gap: str = "sphe
     return _broadcast_solve(solve_tangential, ("G1", "nu1", "G2", "R", "a", "h0"), (G1, nu1, G2, R, a, h0), gap)
 
 
-def tangential_compliance(G1, nu1, G2, R, a, h0=0.0, gap: str = "sphere"):
+def tangential_compliance(G1, nu1, G2, *, R, a, h0=0.0, gap: str = "sphere"):
     """Tangential compliance C_x = delta_x/P_x of two spheres bonded across a gap."""
-    return tangential_compliance_with_error(G1, nu1, G2, R, a, h0, gap)[0]
+    return tangential_compliance_with_error(G1, nu1, G2, R=R, a=a, h0=h0, gap=gap)[0]
 
 
 # ------------------------------------------------------------ closed forms ---

@@ -354,7 +354,7 @@ def _physical(G1, nu1, G2, h0, d, a):
             shape_parameter(d), positive("a", a))
 
 
-def solve(G1, nu1, G2, h0, d, a, model: str = "vector", check: bool = True,
+def solve(G1, nu1, G2, *, h0, d, a, model: str = "vector", check: bool = True,
           **resolution) -> TangentialSolution:
     """Solve the tangential problem for one parameter set (scalars).
 
@@ -405,7 +405,7 @@ def solve(G1, nu1, G2, h0, d, a, model: str = "vector", check: bool = True,
     )
 
 
-def compliance(G1, nu1, G2, h0, d, a, model: str = "vector", check: bool = True,
+def compliance(G1, nu1, G2, *, h0, d, a, model: str = "vector", check: bool = True,
                **resolution) -> np.ndarray:
     """Tangential compliance C = delta_x/P_x (length/force), numpy-broadcast over the inputs.
 
@@ -416,5 +416,6 @@ def compliance(G1, nu1, G2, h0, d, a, model: str = "vector", check: bool = True,
     arrays = broadcast(**dict(zip(("G1", "nu1", "G2", "h0", "d", "a"), _physical(G1, nu1, G2, h0, d, a))))
     out = np.empty(arrays[0].shape)
     for idx in np.ndindex(out.shape):
-        out[idx] = solve(*(float(v[idx]) for v in arrays), model=model, check=check, **resolution).compliance
+        G1_i, nu1_i, G2_i, h0_i, d_i, a_i = (float(v[idx]) for v in arrays)
+        out[idx] = solve(G1_i, nu1_i, G2_i, h0=h0_i, d=d_i, a=a_i, model=model, check=check, **resolution).compliance
     return out if out.ndim else out[()]

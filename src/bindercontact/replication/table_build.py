@@ -91,7 +91,8 @@ def tangential_node_values(s, d, gamma, resolution: dict) -> np.ndarray:
             eps = 10.0**si
             kappa = eps * (2.0 - nu) / 2.0
             for j, dj in enumerate(d):
-                C = tangential.compliance(1.0, nu, 1.0, kappa, dj, 1.0, model="vector", check=False, **resolution)
+                C = tangential.compliance(1.0, nu, 1.0, h0=kappa, d=dj, a=1.0, model="vector", check=False,
+                                          **resolution)
                 out[i, j, k] = np.log(8.0 * C / (2.0 - nu)) - np.log1p(limits.fraction_slope("tangential", dj) * eps)
     return out
 

@@ -83,8 +83,8 @@ def _normal_reference(points, resolution):
     C = np.empty(points["d"].shape)
     est = np.empty(C.shape)
     for i in range(C.size):
-        c, e, _ = normal.compliance_with_error(points["ratio"][i], points["nu1"][i], 1.0, points["h0"][i],
-                                               points["d"][i], 1.0, "accurate", **resolution)
+        c, e, _ = normal.compliance_with_error(points["ratio"][i], points["nu1"][i], 1.0, h0=points["h0"][i],
+                                               d=points["d"][i], a=1.0, method="accurate", **resolution)
         C[i], est[i] = float(c), float(e)
     return C, est
 
@@ -95,7 +95,7 @@ def _tangential_reference(points, eps, resolution):
     C = np.empty(eps.shape)
     est = np.empty(C.shape)
     for i in range(C.size):
-        sol = tangential.solve(points["ratio"][i], points["nu1"][i], 1.0, points["h0"][i], points["d"][i], 1.0,
+        sol = tangential.solve(points["ratio"][i], points["nu1"][i], 1.0, h0=points["h0"][i], d=points["d"][i], a=1.0,
                                model="vector", check=True,
                                levels=tangential_levels(np.log10(eps[i]), **rule), **res)
         C[i], est[i] = sol.compliance, sol.diagnostics.error_estimate
@@ -138,10 +138,10 @@ def law_errors(law, points: dict, ref: dict) -> dict:
     args = (points["ratio"], points["nu1"], 1.0, points["h0"], points["d"], 1.0)
     if law.problem == "normal":
         eps = interpolated.normal_variables(*args)[0]
-        C, bound = module.normal_compliance_with_bound(*args, **option)
+        C, bound = module.normal_compliance_with_bound(*args[:3], h0=args[3], d=args[4], a=args[5], **option)
     else:
         eps = interpolated.tangential_variables(*args)[0]
-        C, bound = module.tangential_compliance_with_bound(*args, **option)
+        C, bound = module.tangential_compliance_with_bound(*args[:3], h0=args[3], d=args[4], a=args[5], **option)
     return {
         "eps": eps, "d": np.asarray(points["d"]), "nu1": np.asarray(points["nu1"]),
         "region": np.where(eps < lo, -1, np.where(eps > hi, 1, 0)),

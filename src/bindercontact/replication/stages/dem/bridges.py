@@ -93,14 +93,14 @@ def _law_compliances(law, E1, nu1, G2, nu2, h0, d, a, modes_less=0):
     layer law with that many fewer binder modes (its error estimate)."""
     G1, M2 = shear_modulus(E1, nu1), constrained_modulus(G2, nu2)
     if law == "layer":
-        return (layer.normal_compliance(E1, nu1, G2, nu2, h0, d, a, modes=layer.DEFAULT_MODES - modes_less),
-                layer_tangential.tangential_compliance(G1, nu1, G2, nu2, h0, d, a,
+        return (layer.normal_compliance(E1, nu1, G2, nu2, h0=h0, d=d, a=a, modes=layer.DEFAULT_MODES - modes_less),
+                layer_tangential.tangential_compliance(G1, nu1, G2, nu2, h0=h0, d=d, a=a,
                                                        modes=layer_tangential.DEFAULT_MODES - modes_less))
     if law == "layer_interpolated":
-        return (layer_interpolated.normal_compliance(E1, nu1, M2, h0, d, a, nu2),
-                layer_interpolated.tangential_compliance(G1, nu1, G2, h0, d, a, nu2))
-    return (cf.normal_compliance(E1, nu1, M2, h0, d, a, estimate=law),
-            cf.tangential_compliance(G1, nu1, G2, h0, d, a, estimate=law))
+        return (layer_interpolated.normal_compliance(E1, nu1, M2, h0=h0, d=d, a=a, nu2=nu2),
+                layer_interpolated.tangential_compliance(G1, nu1, G2, h0=h0, d=d, a=a, nu2=nu2))
+    return (cf.normal_compliance(E1, nu1, M2, h0=h0, d=d, a=a, estimate=law),
+            cf.tangential_compliance(G1, nu1, G2, h0=h0, d=d, a=a, estimate=law))
 
 
 def in_validated_box(E1, nu1, G2, nu2, h0, d, a) -> np.ndarray:

@@ -45,21 +45,23 @@ def _law(problem):
 
 
 def _solver(problem, pts, i):
-    args = (pts["ratio"][i], pts["nu1"][i], 1.0, pts["h0"][i], pts["d"][i], 1.0)
+    args = (pts["ratio"][i], pts["nu1"][i], 1.0)
+    joint = dict(h0=pts["h0"][i], d=pts["d"][i], a=1.0)
     if problem == "normal":
-        return float(normal.compliance(*args))
-    return float(tangential.compliance(*args, model="vector"))
+        return float(normal.compliance(*args, **joint))
+    return float(tangential.compliance(*args, **joint, model="vector"))
 
 
 def benchmark_problem(problem: str, pts: dict, repeats: int, solver_points: int, reference: dict) -> dict:
     """Timings and errors of one law at the contacts ``pts`` (see the module docstring)."""
     law = _law(problem)
-    args = (pts["ratio"], pts["nu1"], 1.0, pts["h0"], pts["d"], 1.0)
+    args = (pts["ratio"], pts["nu1"], 1.0)
+    joint = dict(h0=pts["h0"], d=pts["d"], a=1.0)
     n = pts["d"].size
     values, per_point = {}, {}
     for method in FAST_METHODS:
-        values[method] = law(*args, estimate=method)
-        per_point[method] = median_seconds(lambda m=method: law(*args, estimate=m), repeats) / n
+        values[method] = law(*args, **joint, estimate=method)
+        per_point[method] = median_seconds(lambda m=method: law(*args, **joint, estimate=m), repeats) / n
     m = min(int(solver_points), n)
     _solver(problem, pts, 0)  # one untimed call: operators and quadrature rules are built once per process
     start = time.perf_counter()

@@ -231,13 +231,14 @@ def samples_dataset(problem: str, grid: dict, resolution: dict, digits: int) -> 
 def scan_error(correction: co.Correction, table: ip.Table, scan: dict) -> float:
     """Largest |C_corrected/C_interpolated - 1| at the scan's seeded random points."""
     pts = tv.validation_points(scan["n"], scan["seed"], scan["box"])
-    args = (pts["ratio"], pts["nu1"], 1.0, pts["h0"], pts["d"], 1.0)
+    args = (pts["ratio"], pts["nu1"], 1.0)
+    joint = dict(h0=pts["h0"], d=pts["d"], a=1.0)
     if correction.problem == "normal":
-        exact = ip.normal_compliance_with_bound(*args, table=table)[0]
-        C = co.normal_compliance_with_bound(*args, correction=correction)[0]
+        exact = ip.normal_compliance_with_bound(*args, **joint, table=table)[0]
+        C = co.normal_compliance_with_bound(*args, **joint, correction=correction)[0]
     else:
-        exact = ip.tangential_compliance_with_bound(*args, table=table)[0]
-        C = co.tangential_compliance_with_bound(*args, correction=correction)[0]
+        exact = ip.tangential_compliance_with_bound(*args, **joint, table=table)[0]
+        C = co.tangential_compliance_with_bound(*args, **joint, correction=correction)[0]
     return float(np.max(np.abs(C / exact - 1.0)))
 
 

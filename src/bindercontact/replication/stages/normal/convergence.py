@@ -13,7 +13,7 @@ from bindercontact.replication.sweeps import coords as _coords
 from bindercontact.replication.sweeps import ratio_grid
 
 
-def convergence_dataset(ratios, d: float, h0_over_a: float, nu1: float, N_values, M_values, pz_M: int,
+def convergence_dataset(stiffness_ratio, d: float, h0_over_a: float, nu1: float, N_values, M_values, pz_M: int,
                         accurate_steps, reference: dict) -> xr.Dataset:
     """Error against the reference of every method as its resolution grows.
 
@@ -25,7 +25,7 @@ def convergence_dataset(ratios, d: float, h0_over_a: float, nu1: float, N_values
     order, coarse). Observed orders log2(|e_N|/|e_2N|) are given on the N grid (NaN at
     the last N). Units a = 1, E2 = 1.
     """
-    ratios = ratio_grid(ratios)
+    ratios = ratio_grid(stiffness_ratio)
     N = np.asarray(N_values, dtype=int)
     Ms = np.asarray(M_values, dtype=int)
     h0 = float(h0_over_a)
@@ -34,7 +34,7 @@ def convergence_dataset(ratios, d: float, h0_over_a: float, nu1: float, N_values
 
     def paper(kernel, M, n, pz="exact"):
         op = nm.paper_operator(int(n), int(M), kernel, pz)
-        return nm.compliance_from_operator(op, ratios, nu1, 1.0, h0, d, a=1.0)
+        return nm.compliance_from_operator(op, ratios, nu1, 1.0, h0=h0, d=d, a=1.0)
 
     C = np.array([[[paper(k, M, n) for n in N] for M in Ms] for k in kernels])  # (kernel, M, N, ratio)
     err = C / ref - 1.0
@@ -48,9 +48,9 @@ def convergence_dataset(ratios, d: float, h0_over_a: float, nu1: float, N_values
 
     steps = np.asarray(accurate_steps, dtype=int)
     pairs = [nm.accurate_resolutions(levels=int(s), order=int(s)) for s in steps]
-    acc = np.array([nm.compliance_from_operator(nm.accurate_operator(**base), ratios, nu1, 1.0, h0, d, a=1.0)
+    acc = np.array([nm.compliance_from_operator(nm.accurate_operator(**base), ratios, nu1, 1.0, h0=h0, d=d, a=1.0)
                     for base, _ in pairs])
-    chk = np.array([nm.compliance_from_operator(nm.accurate_operator(**check), ratios, nu1, 1.0, h0, d, a=1.0)
+    chk = np.array([nm.compliance_from_operator(nm.accurate_operator(**check), ratios, nu1, 1.0, h0=h0, d=d, a=1.0)
                     for _, check in pairs])
     sizes = np.array([nm.accurate_operator(**base).size for base, _ in pairs])
 

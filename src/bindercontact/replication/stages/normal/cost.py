@@ -15,9 +15,9 @@ from bindercontact.replication.sweeps import ratio_grid
 from bindercontact.replication.timing import median_seconds
 
 
-def cost_dataset(ratio: float, d: float, h0_over_a: float, nu1: float, repeats: int, cold_repeats: int,
+def cost_dataset(stiffness_ratio: float, d: float, h0_over_a: float, nu1: float, repeats: int, cold_repeats: int,
                  accurate_steps, paper_N, paper_M: int, generic_steps, targets, reference: dict,
-                 sweep_ratios, sweep_d, sweep_repeats: int) -> xr.Dataset:
+                 sweep_stiffness_ratio, sweep_d, sweep_repeats: int) -> xr.Dataset:
     """Error against wall time for every method and resolution at one scene point.
 
     ``time_first``: a cold call (operator assembled, then one solve), median of
@@ -29,13 +29,14 @@ def cost_dataset(ratio: float, d: float, h0_over_a: float, nu1: float, repeats: 
     and the closed forms. Errors are against the accurate discretization at
     ``reference``. ``time_to_target`` is the least time of a family's runs whose error
     is at most the target (NaN: never reached). ``sweep_time_per_point``: the verified
-    accurate C over the (``sweep_ratios``, ``sweep_d``) grid, median of
+    accurate C over the (``sweep_stiffness_ratio``, ``sweep_d``) grid, median of
     ``sweep_repeats``, per point. Run single-threaded (OPENBLAS_NUM_THREADS=1); the
     file holds timings and is excluded from reproducibility comparisons
     (``contains_timings = 1``). Units a = 1, E2 = 1.
     """
-    h0 = float(h0_over_a)
-    args = (ratio, nu1, 1.0, h0, d)
+    ratio, h0 = float(stiffness_ratio), float(h0_over_a)
+    args = (ratio, nu1, 1.0)
+    joint = dict(h0=h0, d=d, a=1.0)
     ref = float(reference_compliance(ratio, nu1, h0, d, reference))
     runs = []  # (family, label, unknowns, C, time_first, time_per_point)
 
@@ -43,10 +44,10 @@ def cost_dataset(ratio: float, d: float, h0_over_a: float, nu1: float, repeats: 
         op = build()
 
         def cold():
-            nm.compliance_from_operator(build(), *args)
+            nm.compliance_from_operator(build(), *args, **joint)
 
-        C = float(nm.compliance_from_operator(op, *args))
-        warm = median_seconds(lambda: nm.compliance_from_operator(op, *args), repeats)
+        C = float(nm.compliance_from_operator(op, *args, **joint))
+        warm = median_seconds(lambda: nm.compliance_from_operator(op, *args, **joint), repeats)
         runs.append((family, label, op.size, C, median_seconds(cold, cold_repeats), warm))
 
     for s in accurate_steps:
@@ -55,12 +56,12 @@ def cost_dataset(ratio: float, d: float, h0_over_a: float, nu1: float, repeats: 
 
     def verified_cold():
         for res in (base, check):
-            nm.compliance_from_operator(nm.accurate_operator.__wrapped__(**res), *args)
+            nm.compliance_from_operator(nm.accurate_operator.__wrapped__(**res), *args, **joint)
 
-    C_v = float(nm.compliance(*args))
+    C_v = float(nm.compliance(*args, **joint))
     runs.append(("accurate (verified)", f"defaults {base['levels']}/{check['levels']}",
                  nm.accurate_operator(**check).size, C_v, median_seconds(verified_cold, cold_repeats),
-                 median_seconds(lambda: nm.compliance(*args), repeats)))
+                 median_seconds(lambda: nm.compliance(*args, **joint), repeats)))
     for kernel, family in (("approx", "paper"), ("exact", "paper-exact-kernel")):
         for n in paper_N:
             operator_run(family, f"N={n}, M={paper_M}",
@@ -68,8 +69,8 @@ def cost_dataset(ratio: float, d: float, h0_over_a: float, nu1: float, repeats: 
     for s in generic_steps:
         operator_run("nystrom-quad", f"levels=order={s}", lambda s=s: nm.nystrom_quad_operator.__wrapped__(s, s))
     for est in ("best", "upper", "lower"):
-        C = float(cf.normal_compliance(*args, a=1.0, estimate=est))
-        t = median_seconds(lambda est=est: cf.normal_compliance(*args, a=1.0, estimate=est), repeats)
+        C = float(cf.normal_compliance(*args, **joint, estimate=est))
+        t = median_seconds(lambda est=est: cf.normal_compliance(*args, **joint, estimate=est), repeats)
         runs.append((f"closed form ({est})", est, 0, C, t, t))
 
     family, label, unknowns, C, t_first, t_point = (np.array(v) for v in zip(*runs))
@@ -88,9 +89,9 @@ def cost_dataset(ratio: float, d: float, h0_over_a: float, nu1: float, repeats: 
 
     to_first, to_point = best_time(t_first), best_time(t_point)
     i_acc, i_gen = families.index("accurate"), families.index("nystrom-quad")
-    R = ratio_grid(sweep_ratios)
+    R = ratio_grid(sweep_stiffness_ratio)
     dgrid = np.asarray(sweep_d, dtype=float)[:, None]
-    sweep_t = median_seconds(lambda: nm.compliance(R[None, :], nu1, 1.0, h0, dgrid, a=1.0), sweep_repeats)
+    sweep_t = median_seconds(lambda: nm.compliance(R[None, :], nu1, 1.0, h0=h0, d=dgrid, a=1.0), sweep_repeats)
     sweep_t /= dgrid.size * R.size
 
     data = {

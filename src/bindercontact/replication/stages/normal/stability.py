@@ -14,9 +14,9 @@ from bindercontact.replication.sweeps import coords as _coords
 from bindercontact.replication.sweeps import ratio_grid
 
 
-def stability_dataset(ratios, h0_values, d_values, nu1: float, paper_N: int, paper_M: int, gauss_N, gauss_M,
+def stability_dataset(stiffness_ratio, h0_over_a, d, nu1: float, paper_N: int, paper_M: int, gauss_N, gauss_M,
                       coarse_resolution: dict, reference: dict) -> xr.Dataset:
-    """Extreme scenes: E1/E2 over ``ratios``, thin binders ``h0_values``, d up to 1.
+    """Extreme scenes: E1/E2 over ``stiffness_ratio``, thin binders ``h0_over_a``, ``d`` up to 1.
 
     Per point: the binder parameter eps and the number eps N of uniform intervals
     across the edge layer (below ~1 the uniform scheme is pre-asymptotic); relative
@@ -28,20 +28,20 @@ def stability_dataset(ratios, h0_values, d_values, nu1: float, paper_N: int, pap
     with the log singularity at a node: the error of the discrete operator on p = 1
     against 4 E(x) (exact). Units a = 1, E2 = 1.
     """
-    ratios = ratio_grid(ratios)
-    h0s = np.asarray(h0_values, dtype=float)
-    ds_ = np.asarray(d_values, dtype=float)
+    ratios = ratio_grid(stiffness_ratio)
+    h0s = np.asarray(h0_over_a, dtype=float)
+    ds_ = np.asarray(d, dtype=float)
     coarse = dict(coarse_resolution)
     shape = (h0s.size, ds_.size, ratios.size)
     H, D, R = np.meshgrid(h0s, ds_, ratios, indexing="ij")
     eps = nm.binder_parameter(R, nu1, 1.0, H, a=1.0)
     ref = reference_compliance(R, nu1, H, D, reference)
     methods = ["paper", "paper-exact-kernel"]
-    errs = np.stack([nm.compliance(R, nu1, 1.0, H, D, method=m, N=paper_N, M=paper_M, a=1.0) / ref - 1.0
+    errs = np.stack([nm.compliance(R, nu1, 1.0, h0=H, d=D, method=m, N=paper_N, M=paper_M, a=1.0) / ref - 1.0
                      for m in methods])
     with quiet():
-        C_acc, est, conv = nm.compliance_with_error(R, nu1, 1.0, H, D, a=1.0)
-        C_c, est_c, conv_c = nm.compliance_with_error(R, nu1, 1.0, H, D, **coarse, a=1.0)
+        C_acc, est, conv = nm.compliance_with_error(R, nu1, 1.0, h0=H, d=D, a=1.0)
+        C_c, est_c, conv_c = nm.compliance_with_error(R, nu1, 1.0, h0=H, d=D, **coarse, a=1.0)
     op_acc = nm.accurate_operator(**nm.accurate_resolutions()[1])
     op_pap = nm.paper_operator(paper_N, paper_M, "exact")
     cond = np.empty((2,) + shape)

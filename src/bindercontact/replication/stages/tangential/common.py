@@ -35,7 +35,7 @@ def quiet():
 def solve(ratio, nu1, h0, d, model, resolution, check=True) -> T.TangentialSolution:
     """:func:`bindercontact.reduced.tangential.solve` at G1/G2 = ``ratio``, a = G2 = 1."""
     with quiet():
-        return T.solve(float(ratio), float(nu1), 1.0, float(h0), float(d), model=model, check=check,
+        return T.solve(float(ratio), float(nu1), 1.0, h0=float(h0), d=float(d), model=model, check=check,
                        **resolution, a=1.0)
 
 

@@ -8,7 +8,7 @@ of a pack from the moduli and the porosity, and the factors are recovered from t
 ``contact_cement`` the moduli. The conversion to a contact compliance is
 :mod:`bindercontact.grains.dvorkin`'s (1/C_z = 2 pi R M_c Ŝn, 1/C_x = 2 pi R G_c Ŝτ). Moduli in
 GPa, lengths in units of R, compliances in 1/(GPa R). The verification of the solver
-itself is :mod:`bindercontact.replication.stages.dvorkin_verification`.
+itself is :mod:`bindercontact.replication.stages.dvorkin.verification`.
 """
 
 from __future__ import annotations
@@ -96,7 +96,7 @@ def factors_dataset(grain, cements, critical_porosity, coordination, lambdas, al
     for name in names:
         Kc, Gc = float(cements[name]["K"]), float(cements[name]["G"])
         nuc, Mc = poisson(Kc, Gc), Kc + 4.0 * Gc / 3.0
-        Cz, Cx = (np.array([law(M1, nu0, M2, 1.0, a) for a in alpha])
+        Cz, Cx = (np.array([law(M1, nu0, M2, R=1.0, a=a) for a in alpha])
                   for law, M1, M2 in ((spheres.normal_compliance, E0, Mc), (spheres.tangential_compliance, G0, Gc)))
         Sn_fit, St_fit = FIT.normal_stiffness(nu0, nuc, Gc, G0, alpha), FIT.shear_stiffness(Gc, G0, nu0, alpha)
         lib = [rockphypy_factors(K0, G0, Kc, Gc, alpha, phic, n, scheme)[2:] for scheme in (1, 2)]
@@ -203,11 +203,12 @@ def touching_dataset(grain, cements, alpha, d) -> xr.Dataset:
                  cf.particle_compliance_tangential(G0, nu0, a), D.shear_compliance_from_factor(fits[1], 1.0, Gc)))
         for i, (law, eq7, M1, M2, C2, C_fit) in enumerate(rows):
             film = dd < 1.0
-            C["sphere"][i, j] = law(M1, nu0, M2, 1.0, a, h0)[0] / C2
-            C["parabolic"][i, j] = law(M1, nu0, M2, 1.0, a, h0, "parabolic")[0] / C2
-            C["eq7"][i, j, film] = eq7(M1, nu0, M2, h0[film], dd[film], a) / C2
+            C["sphere"][i, j] = law(M1, nu0, M2, R=1.0, a=a, h0=h0)[0] / C2
+            C["parabolic"][i, j] = law(M1, nu0, M2, R=1.0, a=a, h0=h0, gap="parabolic")[0] / C2
+            C["eq7"][i, j, film] = eq7(M1, nu0, M2, h0=h0[film], d=dd[film], a=a) / C2
             C["C1"][i, j] = spheres.rigid_particle_compliance(M2, 1.0, a, h0, "parabolic") / C2
-            (cs, err), cp = law(M1, nu0, M2, 1.0, a, 0.0), law(M1, nu0, M2, 1.0, a, 0.0, "parabolic")[0]
+            (cs, err), cp = law(M1, nu0, M2, R=1.0, a=a, h0=0.0), law(M1, nu0, M2, R=1.0, a=a, h0=0.0,
+                                                                      gap="parabolic")[0]
             touch["sphere"][i, j], touch["parabolic"][i, j], touch["error"][i, j] = cs / C2, cp / C2, err
             touch["dvorkin"][i, j], touch["C2"][i, j] = C_fit / C2, C2
     one = {"units": "1"}

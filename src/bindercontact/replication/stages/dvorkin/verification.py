@@ -32,13 +32,13 @@ def _solver(problem):
 
 def _compliance(problem, Lambda, alpha, h0, nu1, gap="sphere", resolution=None, check=True):
     M1, M2 = _moduli(problem, Lambda, nu1)
-    return _solver(problem)(M1, nu1, M2, 1.0, alpha, h0, gap, resolution=resolution, check=check)
+    return _solver(problem)(M1, nu1, M2, R=1.0, a=alpha, h0=h0, gap=gap, resolution=resolution, check=check)
 
 
 def verification_dataset(
     nu1,
-    ratios,
-    d_values,
+    stiffness_ratio,
+    d,
     h0_over_a,
     scene,
     h0_over_R,
@@ -48,24 +48,29 @@ def verification_dataset(
     levels,
     orders,
     reference,
-    soft_ratios,
-    stiff_ratios,
+    low_stiffness_ratio,
+    high_stiffness_ratio,
     axis_lambdas,
 ) -> xr.Dataset:
-    """Every check of the solvers at the configured points (see the module docstring)."""
+    """Every check of the solvers at the configured points (see the module docstring).
+
+    ``stiffness_ratio`` (M1/M2) and ``d``: the grid of the eq. (7) comparison;
+    ``low_stiffness_ratio``: M1/M2 as the binder stiffens (touching grains);
+    ``high_stiffness_ratio``: M1/M2 as the particle stiffens (d = 10)."""
+    ratios, d_values = stiffness_ratio, d
     n_p = len(PROBLEMS)
     eq7 = np.empty((n_p, len(d_values), len(ratios)))
     for j, d in enumerate(d_values):
         R = 1.0 / (2.0 * h0_over_a * d)  # a = 1, h0 = h0_over_a: d = a^2/(2 R h0)
         for k, ratio in enumerate(ratios):
             eq7[0, j, k] = (
-                spheres.normal_compliance(ratio, nu1, 1.0, R, 1.0, h0_over_a, "parabolic")
-                / float(normal.compliance(ratio, nu1, 1.0, h0_over_a, d, 1.0))
+                spheres.normal_compliance(ratio, nu1, 1.0, R=R, a=1.0, h0=h0_over_a, gap="parabolic")
+                / float(normal.compliance(ratio, nu1, 1.0, h0=h0_over_a, d=d, a=1.0))
                 - 1.0
             )
             eq7[1, j, k] = (
-                spheres.tangential_compliance(ratio, nu1, 1.0, R, 1.0, h0_over_a, "parabolic")
-                / float(tangential.compliance(ratio, nu1, 1.0, h0_over_a, d, 1.0))
+                spheres.tangential_compliance(ratio, nu1, 1.0, R=R, a=1.0, h0=h0_over_a, gap="parabolic")
+                / float(tangential.compliance(ratio, nu1, 1.0, h0=h0_over_a, d=d, a=1.0))
                 - 1.0
             )
     lam, alpha = float(scene["Lambda"]), float(scene["alpha"])
@@ -113,14 +118,14 @@ def verification_dataset(
     C2 = [cf.particle_compliance_normal, cf.particle_compliance_tangential]  # at M1 = M1/M2, M2 = 1
     rigid_bond = np.array(
         [
-            [_compliance_ratio(p, r, a, 0.0, nu1) / float(C2[i](r, nu1, a)) - 1.0 for r in soft_ratios]
+            [_compliance_ratio(p, r, a, 0.0, nu1) / float(C2[i](r, nu1, a)) - 1.0 for r in low_stiffness_ratio]
             for i, p in enumerate(PROBLEMS)
         ]
     )
     h0 = a * a / (2.0 * 10.0)  # d = a^2/(2 R h0) = 10
     C1 = spheres.rigid_particle_compliance(1.0, 1.0, a, h0)
     rigid_particle = (
-        np.array([[_compliance_ratio(p, r, a, h0, nu1) / C1 for r in stiff_ratios] for p in PROBLEMS]) - 1.0
+        np.array([[_compliance_ratio(p, r, a, h0, nu1) / C1 for r in high_stiffness_ratio] for p in PROBLEMS]) - 1.0
     )
     q0, excess = _axis(axis_lambdas, nu1)
     one = {"units": "1"}
@@ -178,8 +183,8 @@ def verification_dataset(
                 "convergence case",
             ),
             step=([f"levels {s['axis_levels']}/{s['rim_levels']}, order {s['order']}" for s in steps], "resolution"),
-            soft_ratio=(np.asarray(soft_ratios, float), "M1/M2, binder stiffening"),
-            stiff_ratio=(np.asarray(stiff_ratios, float), "M1/M2, particle stiffening"),
+            soft_ratio=(np.asarray(low_stiffness_ratio, float), "M1/M2, binder stiffening"),
+            stiff_ratio=(np.asarray(high_stiffness_ratio, float), "M1/M2, particle stiffening"),
             axis_lambda=(np.asarray(axis_lambdas, float), "lam = pi E1 a/(2 R (1 - nu1^2) E2)"),
         ),
         attrs={
@@ -195,7 +200,7 @@ def verification_dataset(
 
 def _compliance_ratio(problem, ratio, alpha, h0, nu1):
     """C at M1/M2 = ratio with M2 = 1 (R = 1, a = alpha)."""
-    return _solver(problem)(ratio, nu1, 1.0, 1.0, alpha, h0).compliance
+    return _solver(problem)(ratio, nu1, 1.0, R=1.0, a=alpha, h0=h0).compliance
 
 
 def _axis(lambdas, nu1, alpha=0.5):
@@ -203,7 +208,7 @@ def _axis(lambdas, nu1, alpha=0.5):
     q0, excess = [], []
     for lam in lambdas:
         E1 = lam * 2.0 * (1.0 - nu1**2) / (np.pi * alpha)
-        sol = spheres.solve_normal(E1, nu1, 1.0, 1.0, alpha, 0.0, "parabolic")
+        sol = spheres.solve_normal(E1, nu1, 1.0, R=1.0, a=alpha, h0=0.0, gap="parabolic")
         q0.append(float(sol.interpolate(np.array([0.0]))[0, 0]) / lam)
         Q = (1.0 - nu1**2) / (2.0 * np.pi**2 * alpha * E1 * sol.compliance)
         excess.append(lam * Q - np.log(lam))

@@ -90,8 +90,8 @@ def _law(problem: str, h0, nu2, ratio, d, nu1):
     """(C, bound) of the package's tabulated law at a = 1, G2 = 1 (E1 = ratio M2 normal, G1 = ratio)."""
     if problem == "normal":
         M2 = moduli.constrained_modulus(1.0, nu2)
-        return layer_interpolated.normal_compliance_with_bound(ratio * M2, nu1, M2, h0, d, 1.0, nu2)
-    return layer_interpolated.tangential_compliance_with_bound(ratio, nu1, 1.0, h0, d, 1.0, nu2)
+        return layer_interpolated.normal_compliance_with_bound(ratio * M2, nu1, M2, h0=h0, d=d, a=1.0, nu2=nu2)
+    return layer_interpolated.tangential_compliance_with_bound(ratio, nu1, 1.0, h0=h0, d=d, a=1.0, nu2=nu2)
 
 
 def random_coordinates(problem: str, n_points: int, seed: int) -> list[np.ndarray]:

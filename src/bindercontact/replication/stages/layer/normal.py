@@ -1,4 +1,4 @@
-r"""Adequacy set "layer": the edge-aware layer model (:mod:`bindercontact.layer.normal`) against FEM.
+r"""The layer stage's set "main": the edge-aware layer model (:mod:`bindercontact.layer.normal`) against FEM.
 
 Held-out validation: ``n_points`` joints drawn at random (seeded) over the box
 h0/a, nu2, log10(E1/M2), d, nu1 (uniform in each; E1/M2 the particle's Young's
@@ -29,51 +29,52 @@ _ONE = {"units": "1"}
 _C_UNITS = {"units": "1/(a G2)"}
 
 
-def draw_points(n_points, seed, h0_range, nu2_range, log10_ratio_range, d_range, nu1_range) -> dict:
+def draw_points(n_points, seed, h0_over_a_range, nu2_range, log10_ratio_range, d_range, nu1_range) -> dict:
     """``n_points`` joints uniform over the box (log-uniform in E1/M2), from ``seed``."""
     rng = np.random.default_rng(seed)
 
     def uniform(bounds):
         return rng.uniform(float(bounds[0]), float(bounds[1]), n_points)
 
-    return {"h0": uniform(h0_range), "nu2": uniform(nu2_range), "stiffness_ratio": 10.0 ** uniform(log10_ratio_range),
-            "d": uniform(d_range), "nu1": uniform(nu1_range)}
+    return {"h0": uniform(h0_over_a_range), "nu2": uniform(nu2_range),
+            "stiffness_ratio": 10.0 ** uniform(log10_ratio_range), "d": uniform(d_range), "nu1": uniform(nu1_range)}
 
 
-def layer_validation_dataset(n_points, seed, h0_range, nu2_range, log10_ratio_range, d_range, nu1_range,
-                             fem_grading, fem_L, modes, lens_modes, mode_study, chunk, n_chunks) -> xr.Dataset:
+def layer_validation_dataset(n_points, seed, h0_over_a_range, nu2_range, log10_ratio_range, d_range, nu1_range,
+                             grading, L, modes, lens_modes, mode_study, chunk, n_chunks) -> xr.Dataset:
     """The held-out comparison of the layer model with FEM (module docstring).
 
     The ``n_points`` points are drawn from ``seed`` as one set; this call computes the
     share ``chunk`` of ``n_chunks`` (points ``chunk``, ``chunk + n_chunks``, ...), so
     that chunks computed side by side and gathered along ``point`` give the whole set.
 
-    ``*_range``: (low, high) of each coordinate of the box; ``fem_grading``, ``fem_L``:
+    ``*_range``: (low, high) of each coordinate of the box; ``grading``, ``L``:
     FEM resolution (:class:`bindercontact.fem.mesh.Resolution`); ``modes``,
     ``lens_modes``: the layer model served (its estimate from ``modes - 2``);
     ``mode_study``: the binder modes of the convergence study (ascending).
     """
     if not 0 <= chunk < n_chunks:
         raise ValueError(f"chunk={chunk!r} is out of range (allowed: 0 <= chunk < n_chunks = {n_chunks})")
-    p = draw_points(n_points, seed, h0_range, nu2_range, log10_ratio_range, d_range, nu1_range)
+    p = draw_points(n_points, seed, h0_over_a_range, nu2_range, log10_ratio_range, d_range, nu1_range)
     index = np.arange(n_points)[chunk::n_chunks]
     p = {k: np.asarray(v)[index] for k, v in p.items()}
     M2 = moduli.constrained_modulus(1.0, p["nu2"])
     E1 = p["stiffness_ratio"] * M2
-    args = (E1, p["nu1"], 1.0, p["nu2"], p["h0"], p["d"])
-    C_fem, C_fem_err = fem.normal_compliance_with_error(*args, grading=fem_grading, L=fem_L)
-    C, est = layer.normal_compliance_with_error(*args, modes=modes, lens_modes=lens_modes)
-    study = np.stack([layer.normal_compliance(*args, modes=m, lens_modes=lens_modes) for m in mode_study])
-    C_red = normal.compliance(E1, p["nu1"], M2, p["h0"], p["d"], a=1.0)
+    args = (E1, p["nu1"], 1.0, p["nu2"])
+    joint = dict(h0=p["h0"], d=p["d"], a=1.0)
+    C_fem, C_fem_err = fem.normal_compliance_with_error(*args, **joint, grading=grading, L=L)
+    C, est = layer.normal_compliance_with_error(*args, **joint, modes=modes, lens_modes=lens_modes)
+    study = np.stack([layer.normal_compliance(*args, **joint, modes=m, lens_modes=lens_modes) for m in mode_study])
+    C_red = normal.compliance(E1, p["nu1"], M2, h0=p["h0"], d=p["d"], a=1.0)
     box = {"h0": p["h0"], "nu2": p["nu2"], "stiffness_ratio": p["stiffness_ratio"], "d": p["d"], "nu1": p["nu1"]}
     return layer_comparison_dataset(
         box, index, mode_study, C_fem, C_fem_err, C, est, study, C_red,
         names={"load": "normal", "compliance": "delta/P", "fem": "FEM", "reduced": "reduced model (7) with E2 = M2",
                "ratio": "E1/M2: particle Young's over binder constrained modulus",
                "title": "Edge-aware layer model against FEM on held-out points"},
-        config={"seed": seed, "h0_range": h0_range, "nu2_range": nu2_range, "log10_ratio_range": log10_ratio_range,
-                "d_range": d_range, "nu1_range": nu1_range, "fem_grading": fem_grading, "fem_L": fem_L,
-                "modes": modes, "lens_modes": lens_modes},
+        config={"seed": seed, "h0_over_a_range": h0_over_a_range, "nu2_range": nu2_range,
+                "log10_ratio_range": log10_ratio_range, "d_range": d_range, "nu1_range": nu1_range,
+                "fem_grading": grading, "fem_L": L, "modes": modes, "lens_modes": lens_modes},
         extra={})
 
 
@@ -96,7 +97,7 @@ def layer_comparison_dataset(box, index, mode_study, C_fem, C_fem_err, C, est, s
     box_names = {"h0": ("a", "binder thickness on the axis h0/a"), "nu2": ("1", "binder Poisson ratio"),
                  "stiffness_ratio": ("1", names["ratio"]), "d": ("1", "shape parameter d of eq. (1)"),
                  "nu1": ("1", "particle Poisson ratio")}
-    ranges = ("h0_range", "nu2_range", "log10_ratio_range", "d_range", "nu1_range")
+    ranges = ("h0_over_a_range", "nu2_range", "log10_ratio_range", "d_range", "nu1_range")
     return xr.Dataset(
         {
             "C_fem": (point, C_fem, {**_C_UNITS, "long_name": f"{load} compliance {names['compliance']} by "
