@@ -42,3 +42,4 @@ rule all:
 
 
 include: "workflow/rules/archive.smk"
+include: "workflow/rules/timing.smk"

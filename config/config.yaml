@@ -438,11 +438,15 @@ dem:
     nu2: 0.25
     repeats: 5
   loading:
-    # Uniaxial-strain loading along each axis in YADE, per law.
+    # Every law's stiffness by the exact static solve of the bonded network (conjugate
+    # gradients to solver_rtol), and YADE's uniaxial-strain loading along each axis of the
+    # reference law beside it. At an unbalanced force of 1e-5 YADE's stiffness diagonal is
+    # within 0.04 % of the exact solve's on the 2000-sphere scene (-0.05 to -0.28 % at 1e-4).
+    solver_rtol: 1.0e-10
     strain: -1.0e-4
     ramp_steps: 200
     check_interval: 100
-    unbalanced: 1.0e-4
+    unbalanced: 1.0e-5
     max_steps: 60000
     damping: 0.7
     dt_safety: 0.5

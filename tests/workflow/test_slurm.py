@@ -83,10 +83,11 @@ def slurm_run(cluster, tmp_path_factory):
 
 
 def result_files(workdir: Path) -> set[Path]:
-    """Every output under results/, relative to ``workdir``; logs/ (run-specific) excluded."""
+    """Every output under results/, relative to ``workdir``; logs/ and benchmarks/ (the jobs' wall
+    times and memory: run-specific) excluded."""
     results = workdir / "results"
     return {p.relative_to(workdir) for p in results.rglob("*")
-            if p.is_file() and "logs" not in p.relative_to(results).parts}
+            if p.is_file() and not {"logs", "benchmarks"} & set(p.relative_to(results).parts)}
 
 
 def test_every_job_ran_as_a_slurm_job(slurm_run, cluster, capsys):

@@ -6,6 +6,7 @@ import numpy as np
 import pytest
 import xarray as xr
 from scipy.integrate import quad
+from test_stage_dem import _exact_yade_fields
 
 from bindercontact.grains import law as grain_law
 from bindercontact.moduli import constrained_modulus, shear_modulus
@@ -122,11 +123,13 @@ def _cement_moduli(E, nu, K_em, G_em):
         {"E_rel_diff": ("law", np.array(E) / E[-1] - 1), "nu_rel_diff": ("law", np.array(nu) / nu[-1] - 1),
          "K_em_rel_diff": ("law", np.array(K_em) - 1), "G_em_rel_diff": ("law", np.array(G_em) - 1),
          "K": ("law", [2.0, 1.0, 1.0]), "G": ("law", [1.5, 1.0, 1.0]),
-         "K_uniform_strain": ("law", np.array(K_em)), "G_uniform_strain": ("law", np.array(G_em))},
-        coords={"law": laws},
+         "K_uniform_strain": ("law", np.array(K_em)), "G_uniform_strain": ("law", np.array(G_em)),
+         **_exact_yade_fields(laws, 3e-4)},
+        coords={"law": laws, "axis": ["x", "y", "z"]},
         attrs={"particles": 10, "bridges": 20, "reference_law": "grain", "alpha_min": 0.2, "alpha_max": 0.3,
                "Lambda_n": 0.8, "Lambda_t": 0.2, "grain_error_max": 1e-11, "grain_error_tangential_max": 1e-11,
-               "gap_over_r_mean_max": 0.15, "coordination": 4.6, "porosity": 0.5})
+               "gap_over_r_mean_max": 0.15, "coordination": 4.6, "porosity": 0.5,
+               "yade_unbalanced_threshold": 1e-5})
 
 
 def test_cement_judges_cover_the_ledger():
@@ -135,7 +138,8 @@ def test_cement_judges_cover_the_ledger():
     assert {r["id"] for r in records} == set(claims.ledger("dem", "cement"))
     verdicts = {r["id"]: r["verdict"] for r in records}
     assert verdicts == {"dem-cement-dvorkin-5pct": "reproduced", "dem-cement-dvorkin-1pct": "not reproduced",
-                        "dem-cement-closed-form": "not reproduced", "dem-cement-effective-medium": "not reproduced"}
+                        "dem-cement-closed-form": "not reproduced", "dem-cement-effective-medium": "not reproduced",
+                        "dem-cement-exact-yade": "reproduced"}
 
 
 def test_cement_judges_need_both_moduli():
@@ -144,4 +148,5 @@ def test_cement_judges_need_both_moduli():
         _cement_moduli([1.04, 1.005, 1.0], [0.2, 0.21, 0.2], [1.1, 1.05, 1.04], [1.2, 1.08, 1.2]), "moduli.nc")
     verdicts = {r["id"]: r["verdict"] for r in records}
     assert verdicts == {"dem-cement-dvorkin-5pct": "reproduced", "dem-cement-dvorkin-1pct": "not reproduced",
-                        "dem-cement-closed-form": "reproduced", "dem-cement-effective-medium": "reproduced"}
+                        "dem-cement-closed-form": "reproduced", "dem-cement-effective-medium": "reproduced",
+                        "dem-cement-exact-yade": "reproduced"}

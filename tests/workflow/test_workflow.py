@@ -46,9 +46,11 @@ STAGE_OUTPUTS = {
                 "results/claims/claims_dvorkin.json", "results/claims/claims_dvorkin_touching.json",
                 "results/claims/claims_dvorkin_verification.json", "results/figures/fig_dvorkin_error.png",
                 "results/figures/fig_dvorkin_touching.png", "results/figures/fig_dvorkin_verification.png"],
-    "dem": ["results/dem/moduli.nc", "results/claims/claims_dem.json", "results/figures/fig_dem.png",
-            "results/dem/cement/bridges.nc", "results/dem/cement/moduli.nc", "results/claims/claims_dem_cement.json",
-            "results/figures/fig_dem_cement.png"],
+    "dem": ["results/dem/stiffness.nc", "results/dem/loading.nc", "results/dem/moduli.nc",
+            "results/claims/claims_dem.json", "results/figures/fig_dem.png", "results/dem/cement/bridges.nc",
+            "results/dem/cement/stiffness.nc", "results/dem/cement/loading.nc", "results/dem/cement/moduli.nc",
+            "results/claims/claims_dem_cement.json", "results/figures/fig_dem_cement.png",
+            "results/benchmarks/dem_stiffness.tsv", "results/benchmarks/dem_loading.tsv"],
 }
 
 

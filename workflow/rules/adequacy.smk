@@ -33,6 +33,8 @@ rule adequacy_dataset:
         cfg=section("adequacy.normal") | {"nu1": config["scene"]["nu1"]},
     log:
         f"{LOGS}/adequacy_dataset.log",
+    benchmark:
+        f"{BENCHMARKS}/adequacy_dataset.tsv",
     conda:
         ENV
     script:
@@ -47,6 +49,8 @@ rule adequacy_tangential:
         cfg=section("adequacy.tangential") | {"nu1": config["scene"]["nu1"]},
     log:
         f"{LOGS}/adequacy_tangential.log",
+    benchmark:
+        f"{BENCHMARKS}/adequacy_tangential.tsv",
     conda:
         ENV
     script:
@@ -61,6 +65,8 @@ rule adequacy_cost:
         cfg=section("adequacy.cost") | {"nu1": config["scene"]["nu1"]},
     log:
         f"{LOGS}/adequacy_cost.log",
+    benchmark:
+        f"{BENCHMARKS}/adequacy_cost.tsv",
     conda:
         ENV
     script:
@@ -90,6 +96,8 @@ rule adequacy_map_chunk:
         cfg=lambda wildcards: map_chunk_cfg(wildcards.index),
     log:
         f"{LOGS}/adequacy_map_chunk_{{index}}.log",
+    benchmark:
+        f"{BENCHMARKS}/adequacy_map_chunk/{{index}}.tsv",
     conda:
         ENV
     script:
@@ -109,6 +117,8 @@ rule adequacy_map:
         cfg=section("adequacy.map") | {"nu1": config["scene"]["nu1"]},
     log:
         f"{LOGS}/adequacy_map.log",
+    benchmark:
+        f"{BENCHMARKS}/adequacy_map.tsv",
     conda:
         ENV
     script:

@@ -10,6 +10,8 @@ rule archive:
         tar=f"{RESULTS}/archive/{{name}}.tar.gz",
     log:
         f"{LOGS}/archive_{{name}}.log",
+    benchmark:
+        f"{BENCHMARKS}/archive/{{name}}.tsv",
     conda:
         ENV
     script:

@@ -23,6 +23,8 @@ rule bounds_dataset:
         cfg=section("bounds"),
     log:
         f"{LOGS}/bounds_dataset.log",
+    benchmark:
+        f"{BENCHMARKS}/bounds_dataset.tsv",
     conda:
         ENV
     script:

@@ -16,6 +16,8 @@ for claims_name, claims_set in CLAIMS_TABLE.items():
             judge=claims_set["judge"],
         log:
             f"{LOGS}/claims_{claims_name}.log",
+        benchmark:
+            f"{BENCHMARKS}/claims_{claims_name}.tsv",
         conda:
             ENV
         script:

@@ -9,6 +9,7 @@ RESULTS = "results"
 FIGURES = f"{RESULTS}/figures"
 CLAIMS = f"{RESULTS}/claims"
 LOGS = f"{RESULTS}/logs"
+BENCHMARKS = f"{RESULTS}/benchmarks"  # each job's wall time and memory (Snakemake's benchmark:)
 ENV = "../envs/bindercontact.yaml"
 
 # The stages, by topic, in the order the report shows them. The topic is the stage's

@@ -1,14 +1,15 @@
-# dem: the contact laws inside a DEM engine (YADE): packing, bridges, loading per law, moduli.
+# dem: the contact laws inside a DEM engine (YADE): packing, bridges, every law's stiffness by
+# the exact static solve, the reference law loaded in YADE beside it, moduli.
 # YADE runs as a subprocess (`make yade` installs it).
 
 
 FIGURE_TABLE.update(
     {
         "fig_dem": {"stage": "dem", "inputs": ["dem/moduli.nc"],
-                    "claims": ["dem-closed-form-5pct", "dem-closed-form-1pct", "dem-law-cost"]},
+                    "claims": ["dem-closed-form-5pct", "dem-closed-form-1pct", "dem-law-cost", "dem-exact-yade"]},
         "fig_dem_cement": {"stage": "dem", "inputs": ["dem/cement/moduli.nc"],
                            "claims": ["dem-cement-dvorkin-5pct", "dem-cement-dvorkin-1pct", "dem-cement-closed-form",
-                                      "dem-cement-effective-medium"]},
+                                      "dem-cement-effective-medium", "dem-cement-exact-yade"]},
     }
 )
 CLAIMS_TABLE.update(
@@ -20,8 +21,8 @@ CLAIMS_TABLE.update(
 )
 
 
-from bindercontact.replication.stages.dem import CEMENT_LAWS as DEM_CEMENT_LAWS
-from bindercontact.replication.stages.dem import LAWS as DEM_LAWS
+from bindercontact.replication.stages.dem import CEMENT_REFERENCE as DEM_CEMENT_REFERENCE
+from bindercontact.replication.stages.dem import REFERENCE as DEM_REFERENCE
 from bindercontact.replication.stages.dem import YADE_SCENE
 
 
@@ -35,6 +36,8 @@ rule dem_packing:
         cfg=section("dem.packing"),
     log:
         f"{LOGS}/dem_packing.log",
+    benchmark:
+        f"{BENCHMARKS}/dem_packing.tsv",
     conda:
         ENV
     script:
@@ -51,6 +54,34 @@ rule dem_bridges:
         cfg=section("dem.bridges"),
     log:
         f"{LOGS}/dem_bridges.log",
+    benchmark:
+        f"{BENCHMARKS}/dem_bridges.tsv",
+    conda:
+        ENV
+    script:
+        "../scripts/dataset.py"
+
+
+# The exact static solve's settings (dem.loading.solver_rtol) and YADE's loading settings (the
+# rest of dem.loading), shared by both scenes.
+DEM_EXACT_SOLVE = {"rtol": config["dem"]["loading"]["solver_rtol"]}
+DEM_YADE_LOADING = {k: v for k, v in section("dem.loading").items() if k != "solver_rtol"}
+
+
+# Every law's stiffness from the exact static solve of the bonded network; YADE loads the
+# reference law only, as the solve's cross-check.
+rule dem_stiffness:
+    input:
+        rules.dem_bridges.output.nc,
+    output:
+        nc=f"{RESULTS}/dem/stiffness.nc",
+    params:
+        builder="stages.dem:stiffness_dataset",
+        cfg=DEM_EXACT_SOLVE,
+    log:
+        f"{LOGS}/dem_stiffness.log",
+    benchmark:
+        f"{BENCHMARKS}/dem_stiffness.tsv",
     conda:
         ENV
     script:
@@ -62,14 +93,14 @@ rule dem_loading:
         rules.dem_bridges.output.nc,
         package_file(*YADE_SCENE),
     output:
-        nc=f"{RESULTS}/dem/loading/{{law}}.nc",
-    wildcard_constraints:
-        law="|".join(DEM_LAWS),
+        nc=f"{RESULTS}/dem/loading.nc",
     params:
         builder="stages.dem:loading_dataset",
-        cfg=lambda wildcards: section("dem.loading") | {"law": wildcards.law},
+        cfg=DEM_YADE_LOADING | {"law": DEM_REFERENCE},
     log:
-        f"{LOGS}/dem_loading_{{law}}.log",
+        f"{LOGS}/dem_loading.log",
+    benchmark:
+        f"{BENCHMARKS}/dem_loading.tsv",
     conda:
         ENV
     script:
@@ -79,7 +110,8 @@ rule dem_loading:
 rule dem_moduli:
     input:
         rules.dem_bridges.output.nc,
-        expand(f"{RESULTS}/dem/loading/{{law}}.nc", law=DEM_LAWS),
+        rules.dem_stiffness.output.nc,
+        rules.dem_loading.output.nc,
     output:
         nc=f"{RESULTS}/dem/moduli.nc",
     params:
@@ -87,6 +119,8 @@ rule dem_moduli:
         cfg={},
     log:
         f"{LOGS}/dem_moduli.log",
+    benchmark:
+        f"{BENCHMARKS}/dem_moduli.tsv",
     conda:
         ENV
     script:
@@ -94,7 +128,7 @@ rule dem_moduli:
 
 
 # The cemented-sand scene: the same packing with its grains touching, cement at each
-# contact, loaded as the first scene (dem.loading's settings).
+# contact, solved and loaded as the first scene (dem.loading's settings).
 rule dem_cement_bridges:
     input:
         rules.dem_packing.output.nc,
@@ -105,6 +139,26 @@ rule dem_cement_bridges:
         cfg=section("dem.cement"),
     log:
         f"{LOGS}/dem_cement_bridges.log",
+    benchmark:
+        f"{BENCHMARKS}/dem_cement_bridges.tsv",
+    conda:
+        ENV
+    script:
+        "../scripts/dataset.py"
+
+
+rule dem_cement_stiffness:
+    input:
+        rules.dem_cement_bridges.output.nc,
+    output:
+        nc=f"{RESULTS}/dem/cement/stiffness.nc",
+    params:
+        builder="stages.dem:stiffness_dataset",
+        cfg=DEM_EXACT_SOLVE,
+    log:
+        f"{LOGS}/dem_cement_stiffness.log",
+    benchmark:
+        f"{BENCHMARKS}/dem_cement_stiffness.tsv",
     conda:
         ENV
     script:
@@ -116,14 +170,14 @@ rule dem_cement_loading:
         rules.dem_cement_bridges.output.nc,
         package_file(*YADE_SCENE),
     output:
-        nc=f"{RESULTS}/dem/cement/loading/{{law}}.nc",
-    wildcard_constraints:
-        law="|".join(DEM_CEMENT_LAWS),
+        nc=f"{RESULTS}/dem/cement/loading.nc",
     params:
         builder="stages.dem:loading_dataset",
-        cfg=lambda wildcards: section("dem.loading") | {"law": wildcards.law},
+        cfg=DEM_YADE_LOADING | {"law": DEM_CEMENT_REFERENCE},
     log:
-        f"{LOGS}/dem_cement_loading_{{law}}.log",
+        f"{LOGS}/dem_cement_loading.log",
+    benchmark:
+        f"{BENCHMARKS}/dem_cement_loading.tsv",
     conda:
         ENV
     script:
@@ -133,7 +187,8 @@ rule dem_cement_loading:
 rule dem_cement_moduli:
     input:
         rules.dem_cement_bridges.output.nc,
-        expand(f"{RESULTS}/dem/cement/loading/{{law}}.nc", law=DEM_CEMENT_LAWS),
+        rules.dem_cement_stiffness.output.nc,
+        rules.dem_cement_loading.output.nc,
     output:
         nc=f"{RESULTS}/dem/cement/moduli.nc",
     params:
@@ -141,6 +196,8 @@ rule dem_cement_moduli:
         cfg={},
     log:
         f"{LOGS}/dem_cement_moduli.log",
+    benchmark:
+        f"{BENCHMARKS}/dem_cement_moduli.tsv",
     conda:
         ENV
     script:

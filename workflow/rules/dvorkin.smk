@@ -35,6 +35,8 @@ rule dvorkin_factors:
         cfg=section("dvorkin.factors"),
     log:
         f"{LOGS}/dvorkin_factors.log",
+    benchmark:
+        f"{BENCHMARKS}/dvorkin_factors.tsv",
     conda:
         ENV
     script:
@@ -49,6 +51,8 @@ rule dvorkin_touching:
         cfg=section("dvorkin.touching") | {k: section("dvorkin.factors")[k] for k in ("grain", "cements")},
     log:
         f"{LOGS}/dvorkin_touching.log",
+    benchmark:
+        f"{BENCHMARKS}/dvorkin_touching.tsv",
     conda:
         ENV
     script:
@@ -63,6 +67,8 @@ rule dvorkin_verification:
         cfg=section("dvorkin.verification"),
     log:
         f"{LOGS}/dvorkin_verification.log",
+    benchmark:
+        f"{BENCHMARKS}/dvorkin_verification.tsv",
     conda:
         ENV
     script:

@@ -41,6 +41,8 @@ rule fastlaw_piece:
         cfg=lambda wildcards: fastlaw_piece_cfg(wildcards.problem, wildcards.index),
     log:
         f"{LOGS}/fastlaw_piece_{{problem}}_{{index}}.log",
+    benchmark:
+        f"{BENCHMARKS}/fastlaw_piece/{{problem}}_{{index}}.tsv",
     conda:
         ENV
     script:
@@ -57,6 +59,8 @@ rule fastlaw_samples:
         cfg=lambda wildcards: fastlaw_samples_cfg(wildcards.problem),
     log:
         f"{LOGS}/fastlaw_samples_{{problem}}.log",
+    benchmark:
+        f"{BENCHMARKS}/fastlaw_samples/{{problem}}.tsv",
     conda:
         ENV
     script:
@@ -74,6 +78,8 @@ rule fastlaw_slice:
         cfg={"tables": section("fastlaw")["tables"], "corrected": section("fastlaw")["corrected"]},
     log:
         f"{LOGS}/fastlaw_slice.log",
+    benchmark:
+        f"{BENCHMARKS}/fastlaw_slice.tsv",
     conda:
         ENV
     script:
@@ -88,6 +94,8 @@ rule fastlaw_validation:
         cfg=section("fastlaw")["validation"],
     log:
         f"{LOGS}/fastlaw_validation.log",
+    benchmark:
+        f"{BENCHMARKS}/fastlaw_validation.tsv",
     conda:
         ENV
     script:
@@ -102,6 +110,8 @@ rule fastlaw_cost:
         cfg=section("fastlaw")["cost"],
     log:
         f"{LOGS}/fastlaw_cost.log",
+    benchmark:
+        f"{BENCHMARKS}/fastlaw_cost.tsv",
     conda:
         ENV
     script:
@@ -132,6 +142,8 @@ rule fastlaw_reference:
         cfg=lambda wildcards: fastlaw_reference_cfg(wildcards.problem, wildcards.vset, wildcards.chunk),
     log:
         f"{LOGS}/fastlaw_reference_{{problem}}_{{vset}}_{{chunk}}.log",
+    benchmark:
+        f"{BENCHMARKS}/fastlaw_reference/{{problem}}_{{vset}}_{{chunk}}.tsv",
     conda:
         ENV
     script:
@@ -152,6 +164,8 @@ rule fastlaw_table:
                                "validation": fastlaw_table_cfg(wildcards.problem)["validation"]},
     log:
         f"{LOGS}/fastlaw_table_{{problem}}.log",
+    benchmark:
+        f"{BENCHMARKS}/fastlaw_table/{{problem}}.tsv",
     conda:
         ENV
     script:
@@ -170,6 +184,8 @@ rule fastlaw_corrected:
         cfg=section("fastlaw")["corrected"],
     log:
         f"{LOGS}/fastlaw_corrected.log",
+    benchmark:
+        f"{BENCHMARKS}/fastlaw_corrected.tsv",
     conda:
         ENV
     script:

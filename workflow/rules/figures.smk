@@ -18,6 +18,8 @@ for figure_name, figure in FIGURE_TABLE.items():
             style=plot_style(),
         log:
             f"{LOGS}/{figure_name}.log",
+        benchmark:
+            f"{BENCHMARKS}/{figure_name}.tsv",
         conda:
             ENV
         script:

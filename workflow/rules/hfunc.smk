@@ -23,6 +23,8 @@ rule hfunc_dataset:
         cfg=section("hfunc"),
     log:
         f"{LOGS}/hfunc_dataset.log",
+    benchmark:
+        f"{BENCHMARKS}/hfunc_dataset.tsv",
     conda:
         ENV
     script:

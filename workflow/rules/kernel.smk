@@ -23,6 +23,8 @@ rule kernel_dataset:
         cfg=section("kernel"),
     log:
         f"{LOGS}/kernel_dataset.log",
+    benchmark:
+        f"{BENCHMARKS}/kernel_dataset.tsv",
     conda:
         ENV
     script:

@@ -31,6 +31,8 @@ rule envelope:
         | {k: v for k, v in section("law.envelope").items() if k in ("h0_over_a", "nu2", "log10_ratio", "d", "nu1")},
     log:
         f"{LOGS}/envelope_{{problem}}.log",
+    benchmark:
+        f"{BENCHMARKS}/envelope/{{problem}}.tsv",
     conda:
         ENV
     script:
@@ -49,6 +51,8 @@ rule envelope_package_data:
         cfg={"margin": config["law"]["envelope"]["margin"]},
     log:
         f"{LOGS}/envelope_package_data_{{problem}}.log",
+    benchmark:
+        f"{BENCHMARKS}/envelope_package_data/{{problem}}.tsv",
     conda:
         ENV
     script:
@@ -73,6 +77,8 @@ rule envelope_validation:
         cfg={k: config["law"]["envelope"][k] for k in ("n_points", "seed")},
     log:
         f"{LOGS}/envelope_validation.log",
+    benchmark:
+        f"{BENCHMARKS}/envelope_validation.tsv",
     conda:
         ENV
     script:
@@ -90,6 +96,8 @@ rule law_heldout:
         cfg={"tolerances": config["law"]["model_choice"]["tolerances"]},
     log:
         f"{LOGS}/law_heldout.log",
+    benchmark:
+        f"{BENCHMARKS}/law_heldout.tsv",
     conda:
         ENV
     script:
@@ -104,6 +112,8 @@ rule model_choice:
         cfg=section("law.model_choice"),
     log:
         f"{LOGS}/model_choice.log",
+    benchmark:
+        f"{BENCHMARKS}/model_choice.tsv",
     conda:
         ENV
     script:

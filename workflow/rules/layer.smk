@@ -33,6 +33,8 @@ rule adequacy_layer_chunk:
         cfg=lambda wildcards: section("layer.validation.normal") | {"chunk": int(wildcards.index)},
     log:
         f"{LOGS}/adequacy_layer_chunk_{{index}}.log",
+    benchmark:
+        f"{BENCHMARKS}/adequacy_layer_chunk/{{index}}.tsv",
     conda:
         ENV
     script:
@@ -52,6 +54,8 @@ rule adequacy_layer:
         cfg=section("layer.validation.normal"),
     log:
         f"{LOGS}/adequacy_layer.log",
+    benchmark:
+        f"{BENCHMARKS}/adequacy_layer.tsv",
     conda:
         ENV
     script:
@@ -66,6 +70,8 @@ rule adequacy_layer_tangential_chunk:
         cfg=lambda wildcards: section("layer.validation.tangential") | {"chunk": int(wildcards.index)},
     log:
         f"{LOGS}/adequacy_layer_tangential_chunk_{{index}}.log",
+    benchmark:
+        f"{BENCHMARKS}/adequacy_layer_tangential_chunk/{{index}}.tsv",
     conda:
         ENV
     script:
@@ -85,6 +91,8 @@ rule adequacy_layer_tangential:
         cfg=section("layer.validation.tangential"),
     log:
         f"{LOGS}/adequacy_layer_tangential.log",
+    benchmark:
+        f"{BENCHMARKS}/adequacy_layer_tangential.tsv",
     conda:
         ENV
     script:
@@ -110,6 +118,8 @@ rule layer_table_chunk:
                                "chunk": int(wildcards.chunk), "n_chunks": config["layer"]["table"]["n_chunks"]},
     log:
         f"{LOGS}/layer_table_chunk_{{problem}}_{{chunk}}.log",
+    benchmark:
+        f"{BENCHMARKS}/layer_table_chunk/{{problem}}_{{chunk}}.tsv",
     conda:
         ENV
     script:
@@ -129,6 +139,8 @@ rule layer_table_file:
         cfg={k: config["layer"]["table"][k] for k in ("calibration_points", "calibration_seed", "factor", "layer_margin")},
     log:
         f"{LOGS}/layer_table_file_{{problem}}.log",
+    benchmark:
+        f"{BENCHMARKS}/layer_table_file/{{problem}}.tsv",
     conda:
         ENV
     script:
@@ -151,6 +163,8 @@ rule layer_table_validation:
         cfg={k: config["layer"]["table"][k] for k in ("n_points", "seed", "timed_contacts", "timed_repeats")},
     log:
         f"{LOGS}/layer_table_validation.log",
+    benchmark:
+        f"{BENCHMARKS}/layer_table_validation.tsv",
     conda:
         ENV
     script:

@@ -30,6 +30,8 @@ rule normal_sweep_chunk:
         cfg=lambda wildcards: sweep_chunk_cfg("normal.sweep", wildcards.index),
     log:
         f"{LOGS}/normal_sweep_chunk_{{index}}.log",
+    benchmark:
+        f"{BENCHMARKS}/normal_sweep_chunk/{{index}}.tsv",
     conda:
         ENV
     script:
@@ -49,6 +51,8 @@ rule normal_sweep:
         cfg={"scene": section("scene"), "sweep": section("normal.sweep")},
     log:
         f"{LOGS}/normal_sweep.log",
+    benchmark:
+        f"{BENCHMARKS}/normal_sweep.tsv",
     conda:
         ENV
     script:
@@ -63,6 +67,8 @@ rule normal_convergence:
         cfg=scene_params("normal.convergence"),
     log:
         f"{LOGS}/normal_convergence.log",
+    benchmark:
+        f"{BENCHMARKS}/normal_convergence.tsv",
     conda:
         ENV
     script:
@@ -77,6 +83,8 @@ rule normal_stability:
         cfg=section("normal.stability") | {"nu1": config["scene"]["nu1"]},
     log:
         f"{LOGS}/normal_stability.log",
+    benchmark:
+        f"{BENCHMARKS}/normal_stability.tsv",
     conda:
         ENV
     script:
@@ -92,6 +100,8 @@ rule normal_errata:
         cfg=scene_params("normal.errata"),
     log:
         f"{LOGS}/normal_errata.log",
+    benchmark:
+        f"{BENCHMARKS}/normal_errata.tsv",
     conda:
         ENV
     script:
@@ -109,6 +119,8 @@ rule normal_cost:
         },
     log:
         f"{LOGS}/normal_cost.log",
+    benchmark:
+        f"{BENCHMARKS}/normal_cost.tsv",
     conda:
         ENV
     script:

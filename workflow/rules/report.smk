@@ -15,6 +15,8 @@ rule replication_report:
         figures={name: {"stage": f["stage"], "claims": f["claims"]} for name, f in FIGURE_TABLE.items()},
     log:
         f"{LOGS}/replication_report.log",
+    benchmark:
+        f"{BENCHMARKS}/replication_report.tsv",
     conda:
         ENV
     script:
@@ -28,6 +30,8 @@ rule used_config:
         cfg={name: section(name) for name in sorted(config)},
     log:
         f"{LOGS}/used_config.log",
+    benchmark:
+        f"{BENCHMARKS}/used_config.tsv",
     conda:
         ENV
     script:

@@ -31,6 +31,8 @@ rule tangential_sweep_chunk:
         cfg=lambda wildcards: sweep_chunk_cfg("tangential.sweep", wildcards.index),
     log:
         f"{LOGS}/tangential_sweep_chunk_{{index}}.log",
+    benchmark:
+        f"{BENCHMARKS}/tangential_sweep_chunk/{{index}}.tsv",
     conda:
         ENV
     script:
@@ -50,6 +52,8 @@ rule tangential_sweep:
         cfg={"scene": section("scene"), "sweep": section("tangential.sweep")},
     log:
         f"{LOGS}/tangential_sweep.log",
+    benchmark:
+        f"{BENCHMARKS}/tangential_sweep.tsv",
     conda:
         ENV
     script:
@@ -64,6 +68,8 @@ rule tangential_coupling:
         cfg=section("tangential.coupling") | {"h0_over_a": config["scene"]["h0_over_a"]},
     log:
         f"{LOGS}/tangential_coupling.log",
+    benchmark:
+        f"{BENCHMARKS}/tangential_coupling.tsv",
     conda:
         ENV
     script:
@@ -78,6 +84,8 @@ rule tangential_derivation:
         cfg=scene_params("tangential.derivation"),
     log:
         f"{LOGS}/tangential_derivation.log",
+    benchmark:
+        f"{BENCHMARKS}/tangential_derivation.tsv",
     conda:
         ENV
     script:
@@ -92,6 +100,8 @@ rule tangential_convergence:
         cfg=section("tangential.convergence"),
     log:
         f"{LOGS}/tangential_convergence.log",
+    benchmark:
+        f"{BENCHMARKS}/tangential_convergence.tsv",
     conda:
         ENV
     script:
@@ -106,6 +116,8 @@ rule tangential_cost:
         cfg=section("tangential.cost"),
     log:
         f"{LOGS}/tangential_cost.log",
+    benchmark:
+        f"{BENCHMARKS}/tangential_cost.tsv",
     conda:
         ENV
     script:

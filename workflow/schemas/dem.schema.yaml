@@ -75,11 +75,12 @@ properties:
       nu2: {$ref: '#/definitions/poisson_ratio'}
       repeats: {$ref: '#/definitions/repeats'}
   loading:
-    description: uniaxial-strain loading along each axis of the periodic cell in YADE, one run per law
+    description: every law's stiffness by the exact static solve; the reference law's uniaxial-strain loading along each axis of the periodic cell in YADE
     type: object
     additionalProperties: false
-    required: [strain, ramp_steps, check_interval, unbalanced, max_steps, damping, dt_safety, density]
+    required: [solver_rtol, strain, ramp_steps, check_interval, unbalanced, max_steps, damping, dt_safety, density]
     properties:
+      solver_rtol: {type: number, exclusiveMinimum: 0, maximum: 1.0e-3, description: "conjugate gradients' tolerance on the exact solve's relative residual"}
       strain:
         type: number
         minimum: -0.01

@@ -190,5 +190,5 @@ dvorkin:
 dem:
   packing: {n: 80, max_steps: 50000}
   bridges: {gap_threshold: 0.3, binder_volume: 0.0005, repeats: 2}
-  loading: {ramp_steps: 100, unbalanced: 0.001, max_steps: 20000}
+  loading: {ramp_steps: 100, max_steps: 20000}
   cement: {contact_threshold: 0.3, repeats: 2}

@@ -100,14 +100,16 @@ findings:
              touching-binder-term-vanishes, spheres-convergence]
   - title: "In a DEM packing the choice of law shows in the effective modulus"
     text: >
-      A bonded periodic packing loaded in YADE, with every bridge's kn and ks from one
-      law at a time, every bridge inside the box where the edge-aware law was validated
+      A bonded periodic packing made in YADE, its stiffness from the exact static
+      equilibrium of the bonded network (which YADE's own relaxation of the reference law
+      matches to 1e-3), with every bridge's kn and ks from one law at a time, every bridge
+      inside the box where the edge-aware law was validated
       against FEM: the paper's closed form (42)-(43) gives a stiffer packing than the
       edge-aware law, the reduced model (exact or corrected) less so, and neither meets
       5 %; the edge-aware law tabulated over its box (layer_interpolated) is the cheapest
       law within 1 %, at a small fraction of YADE's own run time, where the edge-aware
       law itself costs about as much as YADE's run.
-    claims: [dem-closed-form-5pct, dem-closed-form-1pct, dem-law-cost]
+    claims: [dem-closed-form-5pct, dem-closed-form-1pct, dem-law-cost, dem-exact-yade]
   - title: "Cemented sand in DEM: Dvorkin's fit as a contact law, and his effective medium"
     text: >
       The same packing with its grains touching and cement at each contact (Dvorkin's
@@ -117,7 +119,7 @@ findings:
       too stiff. Dvorkin's effective medium, a uniform strain over a pack of identical
       grains, is much stiffer than the relaxed packing, most in shear.
     claims: [dem-cement-dvorkin-5pct, dem-cement-dvorkin-1pct, dem-cement-closed-form,
-             dem-cement-effective-medium]
+             dem-cement-effective-medium, dem-cement-exact-yade]
 headlines:
   A1-bounds: {headline: transcribed_min_lower_gap}
   A4-endpoints: {headline: "transcribed at 1-k="}
@@ -205,3 +207,5 @@ headlines:
   dem-cement-dvorkin-1pct: {headline: "nu_dvorkin/nu_ref - 1", percent: true}
   dem-cement-closed-form: {headline: "E_closed_form/E_ref - 1", percent: true}
   dem-cement-effective-medium: {headline: "G_dry/G_DEM - 1", percent: true}
+  dem-exact-yade: {headline: "max |D_exact/D_YADE - 1| (diagonal)", percent: true}
+  dem-cement-exact-yade: {headline: "max |D_exact/D_YADE - 1| (diagonal)", percent: true}

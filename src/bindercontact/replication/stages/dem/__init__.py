@@ -3,12 +3,14 @@
 A seeded periodic packing of polydisperse spheres (:mod:`.bridges`, a YADE run), a
 binder bridge at every pair closer than a gap threshold, each bridge's geometry
 (a, h0, d) from the two spheres and a binder volume, its kn and ks by every law
-and their cost (:mod:`.bridges`); the packing loaded quasi-statically in YADE, one
-run per law, giving the effective Young's modulus and Poisson ratio
-(:mod:`.loading`); the figures (:mod:`.figures`) and the verdicts (:mod:`.judges`).
-A second scene, cemented sand (:mod:`.cement`), takes the same packing with its
-grains touching, cement at each contact (Dvorkin's geometry, h0 = 0), loads it the
-same way and compares the exact grain law, its closed form and Dvorkin's fit.
+and their cost (:mod:`.bridges`); the packing's relaxed stiffness by every law from the
+exact static solve of the bonded network (:mod:`bindercontact.dem.network`), giving the
+effective Young's modulus and Poisson ratio, and the reference law loaded quasi-statically
+in YADE as a cross-check of that solve (:mod:`.loading`); the figures (:mod:`.figures`) and
+the verdicts (:mod:`.judges`). A second scene, cemented sand (:mod:`.cement`), takes the
+same packing with its grains touching, cement at each contact (Dvorkin's geometry,
+h0 = 0), loads it the same way and compares the exact grain law, its closed form and
+Dvorkin's fit.
 YADE runs as a subprocess (:mod:`.yade_run`; the scene is package data,
 ``data/yade/dem_scene.py``). SI units.
 """
@@ -38,7 +40,8 @@ _EXPORTS = {
     "bridges_dataset": "bridges", "packing_dataset": "bridges",
     "pairs_within": "bridges", "fig_dem": "figures", "cheapest_law": "judges", "judge_dem_claims": "judges",
     "load_job": "loading", "loading_dataset": "loading", "moduli": "loading", "moduli_dataset": "loading",
-    "law_moduli": "loading", "bulk_shear": "cement", "cement_bridges_dataset": "cement",
+    "law_moduli": "loading", "normal_moduli": "loading", "stiffness_dataset": "loading",
+    "bulk_shear": "cement", "cement_bridges_dataset": "cement",
     "cement_moduli_dataset": "cement", "cement_radius": "cement", "dvorkin_compliances": "cement",
     "equivalent_radius": "cement", "grain_closed_form_compliances": "cement", "grain_compliances": "cement",
     "lens_volume": "cement", "touching_pairs": "cement", "uniform_strain_moduli": "cement", "fig_dem_cement": "figures",

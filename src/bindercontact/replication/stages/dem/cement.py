@@ -1,8 +1,9 @@
 r"""Cemented sand: touching grains cemented at their contacts, the stiffness of each bond by law.
 
 The second scene of the DEM stage. It takes the packing of :func:`.bridges.packing_dataset`
-and loads it in YADE exactly as the first scene (:mod:`.loading`), with cement bonds
-in Dvorkin's geometry (h0 = 0) instead of binder films.
+and loads it exactly as the first scene (:mod:`.loading`: every law by the exact static
+solve, the reference law also in YADE), with cement bonds in Dvorkin's geometry (h0 = 0)
+instead of binder films.
 
 Bridge rule (stated once, applied to every pair)
 ------------------------------------------------
@@ -247,9 +248,10 @@ def uniform_strain_moduli(bridges: xr.Dataset, law) -> tuple[float, float]:
     return float(np.sum(kn * l2) / (9.0 * volume)), float(np.sum(l2 * (kn + 1.5 * ks)) / (15.0 * volume))
 
 
-def cement_moduli_dataset(bridges: xr.Dataset, *loadings: xr.Dataset) -> xr.Dataset:
-    """The cemented packing's moduli by law, Dvorkin's effective medium beside them (module docstring)."""
-    ds = law_moduli(bridges, *loadings)
+def cement_moduli_dataset(bridges: xr.Dataset, stiffness: xr.Dataset, loading: xr.Dataset) -> xr.Dataset:
+    """The cemented packing's moduli by law (:func:`.loading.law_moduli`: the exact solve, YADE's
+    loading of the reference law beside it), Dvorkin's effective medium beside them (module docstring)."""
+    ds = law_moduli(bridges, stiffness, loading)
     laws = list(ds.law.values)
     n_bridges, n_particles = bridges.sizes["bridge"], bridges.sizes["particle"]
     coordination = 2.0 * n_bridges / n_particles

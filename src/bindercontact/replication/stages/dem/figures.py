@@ -1,4 +1,4 @@
-"""The DEM stage's figure: effective moduli by law, their differences, and the cost of each law."""
+"""The DEM stage's figures: effective moduli by law, their differences, and the cost of each law."""
 
 from __future__ import annotations
 
@@ -17,18 +17,27 @@ def _tolerance_lines(ax):
 
 
 def _cost_panel(ax, ds: xr.Dataset, x):
-    """Each law's wall time per bridge beside YADE's loading time per bridge (log scale); returns
-    YADE's time per bridge."""
+    """Each law's wall time per bridge beside the exact solve's per bridge, and YADE's loading of the
+    reference law per bridge (a line; log scale); returns YADE's time per bridge."""
+    n = ds.attrs["bridges"]
     ax.bar(x - 0.2, ds.seconds_per_bridge.values, 0.4, label="law, per bridge", color="C2")
-    per_bridge_yade = ds.yade_seconds.values / ds.attrs["bridges"]
-    ax.bar(x + 0.2, per_bridge_yade, 0.4, label="YADE loading, per bridge", color="C3")
+    ax.bar(x + 0.2, ds.solve_seconds.values / n, 0.4, label="exact solve, per bridge", color="C0")
+    per_bridge_yade = float(ds.yade_seconds) / n
+    ax.axhline(per_bridge_yade, color="C3", lw=1.2, label=f"YADE loading ({ds.attrs['reference_law']}), per bridge")
     ax.set_yscale("log")
     ax.set_ylabel("wall time (s)")
     return per_bridge_yade
 
 
+def _agreement(ds: xr.Dataset) -> str:
+    """The exact solve against YADE on the reference law, for a title."""
+    return (f"exact solve vs YADE ({ds.attrs['reference_law']}): max |D_ll/D_ll,YADE - 1| = "
+            f"{float(ds.yade_agreement):.1e}")
+
+
 def fig_dem(ds: xr.Dataset, path, dpi: int = 150):
-    """Three panels: E/E_ref - 1 by law, nu by law, law time per bridge against YADE time per bridge."""
+    """Three panels: E/E_ref - 1 by law, nu by law, law time and exact-solve time per bridge against
+    YADE's time per bridge."""
     laws = [str(x) for x in ds.law.values]
     x = np.arange(len(laws))
     fig, ax = plt.subplots(1, 3, figsize=(12, 3.6))
@@ -43,15 +52,16 @@ def fig_dem(ds: xr.Dataset, path, dpi: int = 150):
     _cost_panel(ax[2], ds, x)
     ax[2].legend(fontsize=8, loc="center left")
     for a in ax:
-        a.set_xticks(x, laws, fontsize=8)
-    fig.suptitle(f"{ds.attrs['particles']} spheres, {ds.attrs['bridges']} binder bridges", fontsize=10)
+        a.set_xticks(x, laws, fontsize=8, rotation=20)
+    fig.suptitle(f"{ds.attrs['particles']} spheres, {ds.attrs['bridges']} binder bridges; {_agreement(ds)}",
+                 fontsize=10)
     fig.tight_layout()
     return save(fig, path, dpi=dpi)
 
 
 def fig_dem_cement(ds: xr.Dataset, path, dpi: int = 150):
     """Four panels of the cemented scene: E and nu by law against the reference law, Dvorkin's effective
-    medium against the DEM packing (K, G) by law, law time per bridge against YADE time per bridge."""
+    medium against the DEM packing (K, G) by law, law time and exact-solve time per bridge against YADE's."""
     laws = [str(x) for x in ds.law.values]
     ref = ds.attrs["reference_law"]
     x = np.arange(len(laws))
@@ -75,11 +85,11 @@ def fig_dem_cement(ds: xr.Dataset, path, dpi: int = 150):
     ax[2].set_ylim(top=1.3 * top if top > 0 else None)
     ax[2].legend(fontsize=8, loc="upper center", ncol=2)
     per_bridge_yade = _cost_panel(ax[3], ds, x)
-    ax[3].set_ylim(top=100 * max(float(ds.seconds_per_bridge.max()), float(per_bridge_yade.max())))
+    ax[3].set_ylim(top=100 * max(float(ds.seconds_per_bridge.max()), per_bridge_yade))
     ax[3].legend(fontsize=7, loc="upper center", ncol=2)
     for a in ax:
-        a.set_xticks(x, laws, fontsize=8)
+        a.set_xticks(x, laws, fontsize=8, rotation=20)
     fig.suptitle(f"cemented sand: {ds.attrs['particles']} touching grains, {ds.attrs['bridges']} cement bonds, "
-                 f"alpha {ds.attrs['alpha_min']:.2f}-{ds.attrs['alpha_max']:.2f}", fontsize=10)
+                 f"alpha {ds.attrs['alpha_min']:.2f}-{ds.attrs['alpha_max']:.2f}; {_agreement(ds)}", fontsize=10)
     fig.tight_layout()
     return save(fig, path, dpi=dpi)

@@ -1,4 +1,4 @@
-"""Verdicts on the DEM stage's claims and the cheapest law per tolerance, read from the moduli dataset."""
+"""Verdicts on the DEM stage's claims and the cheapest law per tolerance, read from the moduli datasets."""
 
 from __future__ import annotations
 
@@ -15,8 +15,30 @@ def cheapest_law(ds: xr.Dataset, tolerance: float) -> str:
     return str(ds.law.values[int(np.argmin(cost))])
 
 
+def _exact_against_yade(claim_id: str, ds: xr.Dataset, evidence: str, scene: str) -> dict:
+    """Do the exact static solve and YADE's relaxed loading agree on the reference law's stiffness diagonal?"""
+    tol = claims.criterion(claim_id, "tolerance")
+    agreement = float(ds.yade_agreement)
+    ref = ds.attrs["reference_law"]
+    E_rel = float(ds.E.sel(law=ref)) / float(ds.E_yade) - 1
+    return claims.judge(
+        claim_id,
+        {"max |D_exact/D_YADE - 1| (diagonal)": agreement,
+         "D_exact/D_YADE - 1 by axis": dict(zip(map(str, ds.axis.values), ds.D_exact_over_yade.values)),
+         "E_exact/E_YADE - 1": E_rel, "nu_exact - nu_YADE": float(ds.nu.sel(law=ref)) - float(ds.nu_yade),
+         "YADE's unbalanced-force threshold": ds.attrs["yade_unbalanced_threshold"],
+         "YADE's largest final unbalanced force": float(ds.yade_max_unbalanced),
+         "exact solve's largest residual": float(ds.solver_residual.sel(law=ref))},
+        "reproduced" if agreement <= tol else "not reproduced", evidence,
+        f"{scene}, law {ref}: the exact static solve's normal stiffness diagonal is within {agreement:.2e} of "
+        f"YADE's relaxed state (unbalanced force below {ds.attrs['yade_unbalanced_threshold']:.0e}); "
+        f"E differs by {E_rel:+.2e}.",
+    )
+
+
 def judge_dem_claims(ds: xr.Dataset, evidence: str) -> list[dict]:
-    """The paper's closed form (42)-(43) as a DEM law: is the packing's E within 5 % and 1 %?"""
+    """The paper's closed form (42)-(43) as a DEM law: is the packing's E within 5 % and 1 %? Does a law
+    cost little beside YADE, and does the exact solve agree with YADE on the reference law?"""
     evidence = str(evidence)
     out = []
     rel = dict(zip(map(str, ds.law.values), ds.E_rel_diff.values))
@@ -35,14 +57,19 @@ def judge_dem_claims(ds: xr.Dataset, evidence: str) -> list[dict]:
             f"{ds.attrs['reference_law']} was validated against FEM); the paper's closed form gives E "
             f"{rel['best']:+.2%} from it; the cheapest law within {tol:.0%} is {cheapest_law(ds, tol)}.",
         ))
-    cost = ds.law_seconds.values / ds.yade_seconds.values
+    cost = ds.law_seconds.values / float(ds.yade_seconds)
     out.append(claims.judge(
         "dem-law-cost", {"law time / YADE time": dict(zip(map(str, ds.law.values), cost)),
-                         "seconds per bridge": dict(zip(map(str, ds.law.values), ds.seconds_per_bridge.values))},
+                         "seconds per bridge": dict(zip(map(str, ds.law.values), ds.seconds_per_bridge.values)),
+                         "law time / exact solve time": dict(zip(map(str, ds.law.values),
+                                                                 ds.law_seconds.values / ds.solve_seconds.values))},
         "reproduced" if cost[list(ds.law.values).index("interpolated")] <= claims.criterion("dem-law-cost", "max_ratio")
         else "not reproduced", evidence,
-        "time to compute every bridge's kn, ks by each law against YADE's time for the three loadings.",
+        f"time to compute every bridge's kn, ks by each law against YADE's time for the three loadings "
+        f"({ds.attrs['reference_law']}, {float(ds.yade_seconds):.3g} s).",
     ))
+    out.append(_exact_against_yade("dem-exact-yade", ds, evidence,
+                                   f"{ds.attrs['particles']} spheres, {ds.attrs['bridges']} bridges"))
     return out
 
 
@@ -95,4 +122,5 @@ def judge_cement_claims(ds: xr.Dataset, evidence: str) -> list[dict]:
         f"porosity {ds.attrs['porosity']:.3f} are {K_rel:+.1%} and {G_rel:+.1%} from the DEM packing's, "
         f"both with Dvorkin's contact law.",
     ))
+    out.append(_exact_against_yade("dem-cement-exact-yade", ds, evidence, scene))
     return out

@@ -1,23 +1,36 @@
-r"""Quasi-static loading of the bonded packing in YADE, one run per law, and the effective moduli.
+r"""The bonded packing loaded: its exact relaxed stiffness per law, YADE's loading of the
+reference law beside it, and the effective moduli.
 
-Loading (periodic cell, no walls): a uniaxial strain eps along x, then y, then z
-(the other strains held at zero), ramped over ``ramp_steps`` and held while the
-particles relax under local damping until YADE's unbalanced force is below
-``unbalanced``. The bonds are linear and never break, so the packing's response is
-linear: the three stress states give the normal block of its stiffness,
-D_kl = sigma_kk / eps_l, and its inverse S the effective Young's moduli E_l = 1/S_ll
-and Poisson ratios nu_kl = -S_kl/S_ll. E and nu are their averages over the axes
-(the packing is isotropic up to its finite size; the spread is kept).
+Every law's stiffness comes from the exact static equilibrium of the bonded network
+(:func:`bindercontact.dem.network.effective_stiffness`: the spheres, the cell, the bonds
+and that law's kn, ks; free rotations, lever arms R - delta/2 as YADE's, rattlers left
+out; conjugate gradients to ``rtol``): the relaxed 6x6 stiffness D in Voigt order. The
+bonds are linear and never break, so the packing's response is linear and D is all of it.
+Its normal block D_kl (k, l = x, y, z: the stress sigma_kk of a uniaxial strain along l)
+and that block's inverse S give the effective Young's moduli E_l = 1/S_ll and Poisson
+ratios nu_kl = -S_kl/S_ll. E and nu are their averages over the axes (the packing is
+isotropic up to its finite size; the spread is kept).
+
+YADE (the engine that made the packing) loads the reference law only, as a cross-check:
+a uniaxial strain eps along x, then y, then z (the other strains held at zero), ramped
+over ``ramp_steps`` and held while the particles relax under local damping until YADE's
+unbalanced force is below ``unbalanced``; its three stress states give the same normal
+block, D_kl = sigma_kk / eps_l, which the exact solve must match (:func:`law_moduli`:
+``yade_agreement``, the largest |D_ll(exact)/D_ll(YADE) - 1|).
 """
 
 from __future__ import annotations
 
+import time
+
 import numpy as np
 import xarray as xr
 
+from bindercontact.dem.network import VOIGT, effective_stiffness
 from bindercontact.replication.stages.dem.yade_run import run_scene
 
 ONE = {"units": "1"}
+VOIGT_NAMES = ["".join("xyz"[k] for k in pair) for pair in VOIGT]
 
 
 def load_job(bridges: xr.Dataset, law, strain, ramp_steps, check_interval, unbalanced, max_steps, damping,
@@ -41,10 +54,61 @@ def moduli(stress, strain):
     D[k, m] = stress[m]_kk / strain[m]_mm; nu[k, m] = -S[k, m]/S[m, m] with S = D^-1.
     """
     D = np.array([[stress[m][k][k] / strain[m][m][m] for m in range(3)] for k in range(3)])
-    S = np.linalg.inv(D)
-    E = 1.0 / np.diag(S)
-    nu = -S / np.diag(S)[None, :]
-    return E, nu, D
+    return (*normal_moduli(D), D)
+
+
+def normal_moduli(D):
+    """(E per axis, nu matrix) from the normal block D (3x3, D[k, l] = sigma_kk / eps_l):
+    S = D^-1, E_l = 1/S_ll, nu[k, l] = -S[k, l]/S[l, l]."""
+    S = np.linalg.inv(np.asarray(D, dtype=float))
+    return 1.0 / np.diag(S), -S / np.diag(S)[None, :]
+
+
+def stiffness_dataset(bridges: xr.Dataset, rtol) -> xr.Dataset:
+    """Every law's relaxed 6x6 stiffness of the bonded packing, from the exact static solve
+    (module docstring), its affine part, the solver's record and wall time per law.
+
+    ``rtol``: conjugate gradients' tolerance on |K q + G e| / |G e| of each unit strain.
+    """
+    laws = [str(x) for x in bridges.law.values]
+    args = (bridges.position.values, bridges.radius.values, bridges.cell.values, bridges.id1.values,
+            bridges.id2.values)
+    fields = {k: [] for k in ("D", "D_affine", "iterations", "residual", "asymmetry", "rattlers", "null_dofs",
+                              "seconds")}
+    for law in laws:
+        t0 = time.perf_counter()
+        r = effective_stiffness(*args, bridges.kn.sel(law=law).values, bridges.ks.sel(law=law).values,
+                                method="cg", rtol=rtol)
+        fields["seconds"].append(time.perf_counter() - t0)
+        for key, value in (("D", r.stiffness), ("D_affine", r.affine_stiffness), ("iterations", r.iterations),
+                           ("residual", r.residual), ("asymmetry", r.stress_asymmetry), ("rattlers", r.rattlers),
+                           ("null_dofs", r.null_dofs)):
+            fields[key].append(value)
+    f = {k: np.array(v) for k, v in fields.items()}
+    pa = {"units": "Pa"}
+    return xr.Dataset(
+        {
+            "D": (("law", "voigt", "voigt_strain"), f["D"],
+                  {**pa, "long_name": "relaxed stiffness, stress of each unit strain (Voigt, engineering shear)"}),
+            "D_affine": (("law", "voigt", "voigt_strain"), f["D_affine"],
+                         {**pa, "long_name": "affine (uniform-strain) stiffness, no fluctuation"}),
+            "iterations": (("law", "voigt_strain"), f["iterations"],
+                           {**ONE, "long_name": "conjugate-gradient iterations of each unit strain"}),
+            "residual": (("law", "voigt_strain"), f["residual"],
+                         {**ONE, "long_name": "|K q + G e| / |G e| of each unit strain's solve"}),
+            "stress_asymmetry": (("law", "voigt_strain"), f["asymmetry"],
+                                 {**ONE, "long_name": "|sigma - sigma^T| / |sigma| (zero at equilibrium)"}),
+            "rattlers": ("law", f["rattlers"], {**ONE, "long_name": "spheres outside every cell-spanning cluster"}),
+            "null_dofs": ("law", f["null_dofs"], {**ONE, "long_name": "zero-energy directions of single spheres"}),
+            "solve_seconds": ("law", f["seconds"], {"units": "s", "long_name": "wall time of the exact solve"}),
+        },
+        coords={"law": ("law", laws, {**ONE, "long_name": "contact law"}),
+                "voigt": ("voigt", VOIGT_NAMES, {**ONE, "long_name": "stress component (Voigt)"}),
+                "voigt_strain": ("voigt_strain", VOIGT_NAMES, {**ONE, "long_name": "unit strain (Voigt)"})},
+        attrs={"title": "Relaxed stiffness of the bonded packing by contact law (exact static solve)",
+               "method": "cg", "rtol": float(rtol), "bonds": bridges.sizes["bridge"],
+               "particles": bridges.sizes["particle"], "reference_law": bridges.attrs["reference_law"]},
+    )
 
 
 def loading_dataset(bridges: xr.Dataset, law, strain, ramp_steps, check_interval, unbalanced, max_steps, damping,
@@ -77,50 +141,90 @@ def loading_dataset(bridges: xr.Dataset, law, strain, ramp_steps, check_interval
         coords={"axis": ("axis", ["x", "y", "z"], {**ONE, "long_name": "loaded axis"}),
                 "axis_k": ("axis_k", ["x", "y", "z"], {**ONE, "long_name": "stress component"})},
         attrs={"title": f"Quasi-static uniaxial-strain loading in YADE, law {law}", "law": law,
-               "bonds": int(out["bonds"]), "dt": float(out["dt"]), "strain": strain},
+               "bonds": int(out["bonds"]), "dt": float(out["dt"]), "strain": strain, "unbalanced": unbalanced},
     )
 
 
-def law_moduli(bridges: xr.Dataset, *loadings: xr.Dataset) -> xr.Dataset:
-    """The effective moduli of every law, their differences from the reference law, and the costs
-    (either scene: ``bridges`` names its reference law and each law's cost per bridge)."""
-    laws = [ld.attrs["law"] for ld in loadings]
-    ref = laws.index(bridges.attrs["reference_law"])
-    E = np.array([float(ld.E) for ld in loadings])
-    nu = np.array([float(ld.nu) for ld in loadings])
+def law_moduli(bridges: xr.Dataset, stiffness: xr.Dataset, loading: xr.Dataset) -> xr.Dataset:
+    """The effective moduli of every law from the exact solve (``stiffness``), their differences
+    from the reference law, the costs, and YADE's loading of the reference law (``loading``)
+    against the exact solve (either scene: ``bridges`` names its reference law and each law's
+    cost per bridge)."""
+    laws = [str(x) for x in stiffness.law.values]
+    reference = bridges.attrs["reference_law"]
+    if loading.attrs["law"] != reference:
+        raise ValueError(f"YADE's loading is of law {loading.attrs['law']!r} (allowed: the reference law "
+                         f"{reference!r})")
+    ref = laws.index(reference)
+    normal = stiffness.D.values[:, :3, :3]
+    E_axis, nu_kl = zip(*(normal_moduli(D) for D in normal))
+    E_axis, nu_kl = np.array(E_axis), np.array(nu_kl)
+    off = ~np.eye(3, dtype=bool)
+    E, nu = E_axis.mean(axis=1), nu_kl[:, off].mean(axis=1)
     n_bridges = bridges.sizes["bridge"]
-    steps = np.array([int(ld.steps.sum()) for ld in loadings])
-    run = np.array([float(ld.run_seconds.sum()) for ld in loadings])
+    yade_D = loading.D.values
+    yade_E, yade_nu = normal_moduli(yade_D)
+    diag_rel = np.diag(normal[ref]) / np.diag(yade_D) - 1
+    yade_run = float(loading.run_seconds.sum())
+    yade_steps = int(loading.steps.sum())
+    cost = bridges.seconds_per_bridge.sel(law=laws).values
     law = {"dims": "law"}
+    axis = {"dims": "axis"}
     return xr.Dataset(
         {
-            "E": (law["dims"], E, {"units": "Pa", "long_name": "effective Young's modulus"}),
-            "nu": (law["dims"], nu, {**ONE, "long_name": "effective Poisson ratio"}),
+            "E": (law["dims"], E, {"units": "Pa", "long_name": "effective Young's modulus (mean over axes)"}),
+            "nu": (law["dims"], nu, {**ONE, "long_name": "effective Poisson ratio (mean of nu_kl, k != l)"}),
             "E_rel_diff": (law["dims"], E / E[ref] - 1, {**ONE, "long_name": "E relative to the reference law"}),
             "nu_diff": (law["dims"], nu - nu[ref], {**ONE, "long_name": "nu minus the reference law's"}),
-            "E_axis_spread": (law["dims"], np.array([np.ptp(ld.E_axis.values) / float(ld.E) for ld in loadings]),
-                              {**ONE, "long_name": "spread of E over the axes, relative"}),
-            "seconds_per_bridge": (law["dims"], bridges.seconds_per_bridge.sel(law=laws).values,
-                                   {"units": "s", "long_name": "cost of the law per bridge"}),
-            "law_seconds": (law["dims"], bridges.seconds_per_bridge.sel(law=laws).values * n_bridges,
+            "E_axis": (("law", "axis"), E_axis,
+                       {"units": "Pa", "long_name": "effective Young's modulus along the axis"}),
+            "E_axis_spread": (law["dims"], np.ptp(E_axis, axis=1) / E, {**ONE, "long_name": "spread of E over the "
+                                                                                           "axes, relative"}),
+            "nu_spread": (law["dims"], np.ptp(nu_kl[:, off], axis=1), {**ONE, "long_name": "spread of nu_kl over "
+                                                                                          "the axes"}),
+            "D_normal": (("law", "axis_k", "axis"), normal,
+                         {"units": "Pa", "long_name": "normal stiffness block sigma_kk/eps_l (exact solve)"}),
+            "affine_over_relaxed": (law["dims"], np.diagonal(stiffness.D_affine.values[:, :3, :3], axis1=1, axis2=2)
+                                    .mean(axis=1) / np.diagonal(normal, axis1=1, axis2=2).mean(axis=1),
+                                    {**ONE, "long_name": "affine over relaxed normal stiffness (diagonal mean)"}),
+            "seconds_per_bridge": (law["dims"], cost, {"units": "s", "long_name": "cost of the law per bridge"}),
+            "law_seconds": (law["dims"], cost * n_bridges,
                             {"units": "s", "long_name": "cost of the law for all bridges"}),
-            "yade_seconds": (law["dims"], run, {"units": "s", "long_name": "YADE run time of the three loadings"}),
-            "yade_seconds_per_bond_step": (law["dims"], run / (steps * n_bridges),
+            "solve_seconds": (law["dims"], stiffness.solve_seconds.sel(law=laws).values,
+                              {"units": "s", "long_name": "wall time of the exact solve (six unit strains)"}),
+            "solver_residual": (law["dims"], stiffness.residual.sel(law=laws).max("voigt_strain").values,
+                                {**ONE, "long_name": "largest residual of the exact solve"}),
+            "rattlers": (law["dims"], stiffness.rattlers.sel(law=laws).values,
+                         {**ONE, "long_name": "rattlers of the exact solve"}),
+            "D_yade": (("axis_k", "axis"), yade_D,
+                       {"units": "Pa", "long_name": "normal stiffness block sigma_kk/eps_l, YADE, reference law"}),
+            "D_exact_over_yade": (axis["dims"], diag_rel,
+                                  {**ONE, "long_name": "D_ll exact / D_ll YADE - 1, reference law"}),
+            "yade_agreement": ((), float(np.max(np.abs(diag_rel))),
+                               {**ONE, "long_name": "largest |D_ll exact / D_ll YADE - 1|, reference law"}),
+            "E_yade": ((), float(yade_E.mean()), {"units": "Pa", "long_name": "E of YADE's loading, reference law"}),
+            "nu_yade": ((), float(yade_nu[off].mean()), {**ONE, "long_name": "nu of YADE's loading, reference law"}),
+            "yade_seconds": ((), yade_run, {"units": "s", "long_name": "YADE run time of the three loadings "
+                                                                      "(reference law)"}),
+            "yade_seconds_per_bond_step": ((), yade_run / (yade_steps * n_bridges),
                                            {"units": "s", "long_name": "YADE run time per bond and step"}),
-            "steps": (law["dims"], steps, {**ONE, "long_name": "DEM steps of the three loadings"}),
-            "max_unbalanced": (law["dims"], np.array([float(ld.unbalanced.max()) for ld in loadings]),
-                               {**ONE, "long_name": "largest final unbalanced force"}),
+            "yade_steps": ((), yade_steps, {**ONE, "long_name": "DEM steps of the three loadings"}),
+            "yade_max_unbalanced": ((), float(loading.unbalanced.max()),
+                                    {**ONE, "long_name": "largest final unbalanced force of YADE's loadings"}),
         },
-        coords={"law": ("law", laws, {**ONE, "long_name": "contact law"})},
-        attrs={"title": "Effective moduli of the packing by contact law", "reference_law": laws[ref],
-               "bridges": n_bridges, "particles": bridges.sizes["particle"]},
+        coords={"law": ("law", laws, {**ONE, "long_name": "contact law"}),
+                "axis": ("axis", ["x", "y", "z"], {**ONE, "long_name": "loaded axis"}),
+                "axis_k": ("axis_k", ["x", "y", "z"], {**ONE, "long_name": "stress component"})},
+        attrs={"title": "Effective moduli of the packing by contact law", "reference_law": reference,
+               "bridges": n_bridges, "particles": bridges.sizes["particle"],
+               "yade_unbalanced_threshold": float(loading.attrs["unbalanced"])},
     )
 
 
-def moduli_dataset(bridges: xr.Dataset, *loadings: xr.Dataset) -> xr.Dataset:
+def moduli_dataset(bridges: xr.Dataset, stiffness: xr.Dataset, loading: xr.Dataset) -> xr.Dataset:
     """The bonded packing's moduli by law (:func:`law_moduli`) with the reference law's error
     estimates and the bridges' place in its validated box."""
-    ds = law_moduli(bridges, *loadings)
+    ds = law_moduli(bridges, stiffness, loading)
     n_bridges = bridges.sizes["bridge"]
     ds.attrs.update({"title": "Effective moduli of the bonded packing by contact law",
                      "layer_error_max": float(bridges.layer_error.max()),
