@@ -439,10 +439,10 @@ dem:
     repeats: 5
   loading:
     # Every law's stiffness by the exact static solve of the bonded network (conjugate
-    # gradients to solver_rtol), and YADE's uniaxial-strain loading along each axis of the
+    # gradients to solver_tol), and YADE's uniaxial-strain loading along each axis of the
     # reference law beside it. At an unbalanced force of 1e-5 YADE's stiffness diagonal is
     # within 0.04 % of the exact solve's on the 2000-sphere scene (-0.05 to -0.28 % at 1e-4).
-    solver_rtol: 1.0e-10
+    solver_tol: 1.0e-10
     strain: -1.0e-4
     ramp_steps: 200
     check_interval: 100

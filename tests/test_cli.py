@@ -100,7 +100,7 @@ def test_normal_accurate_solution_and_spring(capsys):
     acc, c, k = law["accurate"], law["closed_form"], law["spring_stiffness"]
     C, est, conv = normal.compliance_with_error(**EXAMPLE)
     assert acc["compliance"] == float(C) and acc["error_estimate"] == float(est)
-    assert acc["converged"] is True and acc["error_estimate"] <= acc["tolerance"] == normal.DEFAULT_RTOL
+    assert acc["converged"] is True and acc["error_estimate"] <= acc["tolerance"] == normal.DEFAULT_TOL
     # the paper's bounds (39), (31) bracket the solution of (7)
     assert c["lower"] < acc["compliance"] < c["upper"]
     assert k["accurate"] == 1 / (2 * acc["compliance"])
@@ -128,7 +128,6 @@ def test_fem_path_keys_and_identities(capsys):
 def test_fast_laws_with_their_bounds(capsys, argv):
     """The interpolated and corrected values are the library's, with its stated bounds;
     the interpolated one equals the accurate solution (of the vector model) to its bound."""
-    from bindercontact import closed_form as cf
     from bindercontact.fastlaw import corrected, interpolated
     from bindercontact.reduced import tangential
 
@@ -136,9 +135,9 @@ def test_fast_laws_with_their_bounds(capsys, argv):
     problem = argv[0]
     args = [law["inputs"][k] for k in (("E1", "nu1", "E2") if problem == "normal" else ("G1", "nu1", "G2"))]
     joint = {k: law["inputs"][k] for k in ("h0", "d", "a")}
-    compliance = cf.normal_compliance if problem == "normal" else cf.tangential_compliance
     for name, module in (("interpolated", interpolated), ("corrected", corrected)):
-        assert law[name]["compliance"] == float(compliance(*args, **joint, estimate=name))
+        compliance = module.normal_compliance if problem == "normal" else module.tangential_compliance
+        assert law[name]["compliance"] == float(compliance(*args, **joint))
         bound = (module.load_table(problem) if name == "interpolated" else module.load_correction(problem)).error_bound
         assert law[name]["error_bound"] == bound
     exact = law["accurate"]["compliance"] if problem == "normal" else float(tangential.compliance(*args, **joint))

@@ -135,3 +135,12 @@ def test_bad_input_names_parameter_and_range(kwargs, name):
 def test_mismatched_shapes_are_named():
     with pytest.raises(ValueError, match="broadcast"):
         cf.f_profile(np.zeros(3), np.zeros(2))
+
+
+@pytest.mark.parametrize("estimate, module", [("interpolated", "interpolated"), ("corrected", "corrected")])
+@pytest.mark.parametrize("problem", ["normal", "tangential"])
+def test_the_fast_laws_are_not_closed_forms_and_the_error_names_them(estimate, module, problem):
+    law = getattr(cf, f"{problem}_compliance")
+    with pytest.raises(ValueError, match=rf"estimate='{estimate}' is not a closed form .*allowed: best, upper, lower, "
+                                         rf"binder, particle.* bindercontact\.fastlaw\.{module}\.{problem}_compliance"):
+        law(1.0, 0.2, 1.0, h0=0.1, d=0.2, a=1.0, estimate=estimate)

@@ -50,9 +50,10 @@ def test_against_the_interpolated_law_on_a_dense_scan(problem):
     n = 10**5
     ratio, h0 = 10.0 ** rng.uniform(-6, 6, n), 10.0 ** rng.uniform(-3, 1, n)
     nu, d = rng.uniform(-0.99, 0.4999, n), rng.uniform(0, 0.99999, n)
-    law = cf.normal_compliance if problem == "normal" else cf.tangential_compliance
-    exact = law(ratio, nu, 1.0, h0=h0, d=d, a=1.0, estimate="interpolated")
-    assert np.abs(law(ratio, nu, 1.0, h0=h0, d=d, a=1.0, estimate="corrected") / exact - 1).max() <= co.load_correction(
+    ip_law = ip.normal_compliance if problem == "normal" else ip.tangential_compliance
+    co_law = co.normal_compliance if problem == "normal" else co.tangential_compliance
+    exact = ip_law(ratio, nu, 1.0, h0=h0, d=d, a=1.0)
+    assert np.abs(co_law(ratio, nu, 1.0, h0=h0, d=d, a=1.0) / exact - 1).max() <= co.load_correction(
         problem).error_bound
 
 
@@ -62,9 +63,10 @@ def test_exact_in_both_limits(problem):
     d = np.linspace(0, 0.999, 5)
     assert np.all(corr.factor(np.zeros(5), d) == 1.0) and np.all(corr.factor(np.ones(5), d) == 1.0)
     law = cf.normal_compliance if problem == "normal" else cf.tangential_compliance
-    assert law(1.0, 0.3, 1e150, h0=0.1, d=0.4, a=1.0, estimate="corrected") == pytest.approx(
+    co_law = co.normal_compliance if problem == "normal" else co.tangential_compliance
+    assert co_law(1.0, 0.3, 1e150, h0=0.1, d=0.4, a=1.0) == pytest.approx(
         law(1.0, 0.3, 1e150, h0=0.1, d=0.4, a=1.0, estimate="particle"), rel=1e-15)
-    assert law(1e150, 0.3, 1.0, h0=0.1, d=0.4, a=1.0, estimate="corrected") == pytest.approx(
+    assert co_law(1e150, 0.3, 1.0, h0=0.1, d=0.4, a=1.0) == pytest.approx(
         law(1e150, 0.3, 1.0, h0=0.1, d=0.4, a=1.0, estimate="binder"), rel=1e-15)
 
 
@@ -93,8 +95,8 @@ def test_printed_formula_is_the_law(problem):
     t, L = C1 / (C1 + C2), (1 + d) * X / 4
     C = (C1 + C2) * (1 + t * (1 - t) * (L * np.log(1 / t) + p["p0"] + p["p1"] * d + p["p2"] * np.sqrt(t)
                                         + (p["p3"] + p["p4"] * d) * t))
-    law = cf.normal_compliance if problem == "normal" else cf.tangential_compliance
-    assert law(E1, nu1, E2, h0=h0, d=d, a=a, estimate="corrected") == pytest.approx(C, rel=1e-14)
+    co_law = co.normal_compliance if problem == "normal" else co.tangential_compliance
+    assert co_law(E1, nu1, E2, h0=h0, d=d, a=a) == pytest.approx(C, rel=1e-14)
     assert f"{co.load_correction(problem).error_bound:.2g}" in text
 
 
@@ -132,9 +134,9 @@ def test_bound_is_validated_and_returned():
 def test_matches_the_interpolated_law_more_closely_than_the_paper():
     """At the worst point of the paper's C1 + C2 (about 5 % low) the correction is within its bound."""
     E1 = np.logspace(-3, 3, 301)
-    exact = cf.normal_compliance(E1, 0.2, 1.0, h0=0.25, d=0.999, estimate="interpolated", a=1.0)
+    exact = ip.normal_compliance(E1, 0.2, 1.0, h0=0.25, d=0.999, a=1.0)
     best = cf.normal_compliance(E1, 0.2, 1.0, h0=0.25, d=0.999, estimate="best", a=1.0)
-    corrected = cf.normal_compliance(E1, 0.2, 1.0, h0=0.25, d=0.999, estimate="corrected", a=1.0)
+    corrected = co.normal_compliance(E1, 0.2, 1.0, h0=0.25, d=0.999, a=1.0)
     assert (1 - best / exact).max() > 0.04
     assert np.abs(corrected / exact - 1).max() <= co.load_correction("normal").error_bound
     assert ip.load_table("normal").error_bound < 1e-12

@@ -9,6 +9,7 @@ from hypothesis import strategies as st
 
 from bindercontact import chebyshev
 from bindercontact import closed_form as cf
+from bindercontact.fastlaw import corrected as co
 from bindercontact.fastlaw import interpolated as ip
 from bindercontact.fastlaw import limits
 from bindercontact.reduced import normal, tangential
@@ -104,8 +105,9 @@ def test_rigid_binder_log_coefficient_tangential(d, nu):
 def test_limits_of_the_law(problem):
     """C -> C2 as the binder stiffens, C -> C1 as the particle does (relative error -> 0)."""
     law = cf.normal_compliance if problem == "normal" else cf.tangential_compliance
-    stiff_binder = law(1.0, 0.3, 1e150, h0=0.1, d=0.4, a=1.0, estimate="interpolated")
-    stiff_particle = law(1e150, 0.3, 1.0, h0=0.1, d=0.4, a=1.0, estimate="interpolated")
+    ip_law = ip.normal_compliance if problem == "normal" else ip.tangential_compliance
+    stiff_binder = ip_law(1.0, 0.3, 1e150, h0=0.1, d=0.4, a=1.0)
+    stiff_particle = ip_law(1e150, 0.3, 1.0, h0=0.1, d=0.4, a=1.0)
     assert stiff_binder == pytest.approx(law(1.0, 0.3, 1e150, h0=0.1, d=0.4, a=1.0, estimate="particle"), rel=1e-15)
     assert stiff_particle == pytest.approx(law(1e150, 0.3, 1.0, h0=0.1, d=0.4, a=1.0, estimate="binder"), rel=1e-15)
 
@@ -123,13 +125,13 @@ def test_continuous_at_the_table_ends():
 def test_within_the_paper_bounds_and_monotone(log_ratio, log_h0, d, nu1):
     """The paper's bounds (31), (39) hold; C falls as the binder stiffens (E2 doubled)."""
     E1, h0 = 10.0**log_ratio, 10.0**log_h0
-    C = cf.normal_compliance(E1, nu1, 1.0, h0=h0, d=d, estimate="interpolated", a=1.0)
+    C = ip.normal_compliance(E1, nu1, 1.0, h0=h0, d=d, a=1.0)
     lower = cf.normal_compliance(E1, nu1, 1.0, h0=h0, d=d, estimate="lower", a=1.0)
     upper = cf.normal_compliance(E1, nu1, 1.0, h0=h0, d=d, estimate="upper", a=1.0)
     assert lower * (1 - 1e-14) <= C <= upper * (1 + 1e-14)
-    assert cf.normal_compliance(E1, nu1, 2.0, h0=h0, d=d, estimate="interpolated", a=1.0) <= C * (1 + 1e-14)
-    Ct = cf.tangential_compliance(E1, nu1, 1.0, h0=h0, d=d, estimate="interpolated", a=1.0)
-    assert cf.tangential_compliance(E1, nu1, 2.0, h0=h0, d=d, estimate="interpolated", a=1.0) <= Ct * (1 + 1e-14)
+    assert ip.normal_compliance(E1, nu1, 2.0, h0=h0, d=d, a=1.0) <= C * (1 + 1e-14)
+    Ct = ip.tangential_compliance(E1, nu1, 1.0, h0=h0, d=d, a=1.0)
+    assert ip.tangential_compliance(E1, nu1, 2.0, h0=h0, d=d, a=1.0) <= Ct * (1 + 1e-14)
 
 
 @settings(max_examples=100, deadline=None)
@@ -254,10 +256,10 @@ def test_write_table_is_atomic_and_round_trips(tmp_path):
 
 # ------------------------------------------------------------------- API -----
 def test_broadcasting_and_scalars():
-    C = cf.normal_compliance(np.array([[1.0], [10.0], [100.0]]), 0.2, 1.0, h0=np.array([0.01, 0.1, 1.0, 5.0]), d=0.3,
-                             estimate="interpolated", a=1.0)
+    C = ip.normal_compliance(np.array([[1.0], [10.0], [100.0]]), 0.2, 1.0, h0=np.array([0.01, 0.1, 1.0, 5.0]), d=0.3,
+                             a=1.0)
     assert C.shape == (3, 4)
-    one = cf.normal_compliance(10.0, 0.2, 1.0, h0=0.1, d=0.3, estimate="interpolated", a=1.0)
+    one = ip.normal_compliance(10.0, 0.2, 1.0, h0=0.1, d=0.3, a=1.0)
     assert np.ndim(one) == 0 and one == C[1, 1]
     Ct, bound = ip.tangential_compliance_with_bound(np.ones((2, 1)), [0.0, 0.49], 1.0, h0=0.1, d=0.5, a=1.0)
     assert Ct.shape == bound.shape == (2, 2)
@@ -280,8 +282,9 @@ def test_broadcasting_and_scalars():
 def test_bad_input(estimate, law, kwargs, fragments):
     names = ("E1", "E2") if law is cf.normal_compliance else ("G1", "G2")
     base = {names[0]: 10.0, "nu1": 0.2, names[1]: 1.0, "h0": 0.1, "d": 0.3, "a": 1.0}
+    fast = getattr({"interpolated": ip, "corrected": co}[estimate], law.__name__)
     with pytest.raises(ValueError) as err:
-        law(**(base | kwargs), estimate=estimate)
+        fast(**(base | kwargs))
     for f in fragments:
         assert f in str(err.value)
 
@@ -291,6 +294,6 @@ def test_whole_input_domain_gives_finite_values():
     d = np.array([0.0, 0.5, 1 - 1e-16])
     nu = np.array([-1 + 1e-12, 0.0, 0.5 - 1e-16])[:, None]
     ratio = np.array([1e-200, 1e-9, 1.0, 1e9, 1e200])[:, None, None]
-    for law in (cf.normal_compliance, cf.tangential_compliance):
-        C = law(ratio, nu, 1.0, h0=0.1, d=d, a=1.0, estimate="interpolated")
+    for law in (ip.normal_compliance, ip.tangential_compliance):
+        C = law(ratio, nu, 1.0, h0=0.1, d=d, a=1.0)
         assert C.shape == (5, 3, 3) and np.all(np.isfinite(C)) and np.all(C > 0)

@@ -13,7 +13,7 @@ References, each independent of the solver:
   solver's sparse direct solve;
 * YADE: its dynamic relaxation of the same network (skipped where YADE is missing).
 
-Tolerances: the solves run to rtol = 1e-12 on |K q + G e|/|G e|, so the solution's
+Tolerances: the solves run to tol = 1e-12 on |K q + G e|/|G e|, so the solution's
 relative error is below the block-Jacobi-preconditioned condition number (5 for the
 jittered network) times that; the sparse direct solve's rounding is bounded by the
 double precision times the condition number of K itself (3.5e6 there: translations
@@ -89,7 +89,7 @@ def voigt_tensor(e):
 def test_simple_cubic_normal_springs():
     pos, radius, cell, i, j = simple_cubic()
     kn = 2e6
-    r = effective_stiffness(pos, radius, cell, i, j, kn, 0.0, rtol=RTOL)
+    r = effective_stiffness(pos, radius, cell, i, j, kn, 0.0, tol=RTOL)
     L = cell / 3
     D = r.stiffness
     assert np.allclose(np.diag(D)[:3], kn / L, rtol=TOL)
@@ -105,7 +105,7 @@ def test_simple_cubic_normal_springs():
 def test_simple_cubic_with_shear_springs():
     pos, radius, cell, i, j = simple_cubic()
     kn, ks = 2e6, 7e5
-    r = effective_stiffness(pos, radius, cell, i, j, kn, ks, rtol=RTOL)
+    r = effective_stiffness(pos, radius, cell, i, j, kn, ks, tol=RTOL)
     L = cell / 3
     expected = np.zeros((6, 6))
     expected[:3, :3] = np.eye(3) * kn / L
@@ -119,7 +119,7 @@ def test_simple_cubic_with_shear_springs():
 @pytest.fixture(scope="module")
 def network():
     pos, radius, cell, i, j, kn, ks = jittered()
-    return (pos, radius, cell, i, j, kn, ks), effective_stiffness(pos, radius, cell, i, j, kn, ks, rtol=RTOL)
+    return (pos, radius, cell, i, j, kn, ks), effective_stiffness(pos, radius, cell, i, j, kn, ks, tol=RTOL)
 
 
 def test_relaxed_below_affine(network):
@@ -191,7 +191,7 @@ def test_relabelling_invariance(network):
     # bonds reordered and half of them reversed (i <-> j)
     flip = rng.random(len(i)) < 0.5
     a, b = np.where(flip, j, i)[order], np.where(flip, i, j)[order]
-    s = effective_stiffness(pos[perm], radius[perm], cell, inverse[a], inverse[b], kn[order], ks[order], rtol=RTOL)
+    s = effective_stiffness(pos[perm], radius[perm], cell, inverse[a], inverse[b], kn[order], ks[order], tol=RTOL)
     assert np.allclose(s.stiffness, r.stiffness, rtol=0, atol=TOL * np.abs(r.stiffness).max())
     assert np.allclose(s.fluctuation, r.fluctuation[:, perm], rtol=0, atol=TOL * cell)
     assert np.allclose(s.rotation, r.rotation[:, perm], rtol=0, atol=TOL)
@@ -202,7 +202,7 @@ def test_cell_period_translation_invariance(network):
     shifted = pos.copy()
     shifted[::2] += cell * np.array([1, -2, 0])  # some spheres moved by cell periods
     shifted += 0.3 * cell  # and everything by an arbitrary offset
-    s = effective_stiffness(shifted, radius, [cell] * 3, i, j, kn, ks, rtol=RTOL)
+    s = effective_stiffness(shifted, radius, [cell] * 3, i, j, kn, ks, tol=RTOL)
     assert np.allclose(s.stiffness, r.stiffness, rtol=0, atol=TOL * np.abs(r.stiffness).max())
     assert np.allclose(s.fluctuation, r.fluctuation, rtol=0, atol=TOL * cell)
 
@@ -214,7 +214,7 @@ def test_rattlers_change_nothing(network):
     extra = np.array([[0.5, 0.5, 0.5], [0.2, 0.7, 0.1], [0.2, 0.7, 0.1 + 0.3]]) * cell
     s = effective_stiffness(np.vstack([pos, extra]), np.concatenate([radius, [0.1 * cell] * 3]), cell,
                             np.append(i, n + 1), np.append(j, n + 2), np.append(kn, 1e6), np.append(ks, 1e6),
-                            rtol=RTOL)
+                            tol=RTOL)
     assert s.rattlers == 3
     assert list(np.flatnonzero(s.rattler)) == [n, n + 1, n + 2]
     assert np.allclose(s.stiffness, r.stiffness, rtol=0, atol=TOL * np.abs(r.stiffness).max())
@@ -225,7 +225,7 @@ def test_rattlers_change_nothing(network):
 def test_strain_argument_is_linear_combination(network):
     args, r = network
     e = np.array([1e-4, -2e-5, 3e-5, 1e-5, -4e-5, 2e-5])
-    s = effective_stiffness(*args, strain=voigt_tensor(e), rtol=RTOL)
+    s = effective_stiffness(*args, strain=voigt_tensor(e), tol=RTOL)
     assert s.strain.shape == (1, 6)
     assert np.allclose(s.strain[0], e, rtol=1e-15)
     assert np.allclose(s.stress[0], r.stiffness @ e, rtol=TOL)
@@ -235,9 +235,9 @@ def test_strain_argument_is_linear_combination(network):
 
 def test_rolling_and_twisting_springs_stiffen():
     pos, radius, cell, i, j, kn, ks = jittered()
-    r = effective_stiffness(pos, radius, cell, i, j, kn, ks, rtol=RTOL)
+    r = effective_stiffness(pos, radius, cell, i, j, kn, ks, tol=RTOL)
     k_rot = kn.mean() * radius.mean() ** 2  # N m/rad, comparable to the shear springs' rolling resistance
-    s = effective_stiffness(pos, radius, cell, i, j, kn, ks, kr=k_rot, ktw=k_rot, rtol=RTOL)
+    s = effective_stiffness(pos, radius, cell, i, j, kn, ks, kr=k_rot, ktw=k_rot, tol=RTOL)
     # the extra springs constrain the relaxation: between the free relaxation and the affine bound
     assert np.all(np.linalg.eigvalsh(s.stiffness - r.stiffness) > -TOL * np.abs(r.stiffness).max())
     assert np.all(np.linalg.eigvalsh(s.affine_stiffness - s.stiffness) > -TOL * np.abs(r.stiffness).max())
@@ -310,5 +310,5 @@ def test_agrees_with_yade_relaxation():
     out = run_scene(job)
     assert out["bonds"] == len(i) and max(out["unbalanced"]) < 1e-8
     _, _, D_yade = moduli(out["stress"], out["strain"])
-    D = effective_stiffness(pos, radius, cell, i, j, kn, ks, rtol=RTOL).stiffness[:3, :3]
+    D = effective_stiffness(pos, radius, cell, i, j, kn, ks, tol=RTOL).stiffness[:3, :3]
     assert np.allclose(D_yade, D, rtol=0, atol=3 * abs(strain) * np.abs(D).max())

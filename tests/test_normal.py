@@ -132,7 +132,7 @@ def test_accurate_meets_1e10_on_a_dense_grid_of_the_two_dimensionless_parameters
     ref = nm.load_moment(nm.accurate_operator(20, 18, 0.5, 2), eps, d)
     Q_check, Q_base = nm.load_moment(check, eps, d), nm.load_moment(base, eps, d)
     assert np.max(np.abs(Q_check / ref - 1.0)) < 1e-13  # the reported value
-    assert np.max(np.abs(Q_base / Q_check - 1.0)) < 1e-11  # the estimate stays below rtol
+    assert np.max(np.abs(Q_base / Q_check - 1.0)) < 1e-11  # the estimate stays below tol
 
 
 def test_accurate_converges_exponentially():
@@ -273,19 +273,19 @@ def test_operator_is_assembled_once_per_resolution():
     op = nm.operator("accurate", levels=5, order=6)
     assert nm.operator("accurate", levels=5.0, order=6) is op
     info = nm.accurate_operator.cache_info()
-    nm.compliance(np.logspace(-1, 1, 4), 0.2, 1.0, h0=0.25, d=0.3, levels=5, order=6, rtol=1e-6, a=1.0)
+    nm.compliance(np.logspace(-1, 1, 4), 0.2, 1.0, h0=0.25, d=0.3, levels=5, order=6, tol=1e-6, a=1.0)
     assert nm.accurate_operator.cache_info().misses <= info.misses + 1  # only the check resolution
 
 
 def test_tolerance_warning_and_strict():
-    with pytest.warns(nm.ToleranceWarning, match="exceeds rtol"):
+    with pytest.warns(nm.ToleranceWarning, match="exceeds tol"):
         C, est, ok = nm.compliance_with_error(1.0, 0.2, 1.0, h0=0.25, d=0.25, levels=3, order=3, a=1.0)
     assert est > 1e-10 and not ok
     with pytest.raises(nm.ToleranceError):
         nm.compliance(1.0, 0.2, 1.0, h0=0.25, d=0.25, levels=3, order=3, strict=True, a=1.0)
     with warnings.catch_warnings():
         warnings.simplefilter("error")
-        sol = nm.solve(1.0, 0.2, 1.0, h0=0.25, d=0.25, levels=3, order=3, rtol=1e-3, a=1.0)
+        sol = nm.solve(1.0, 0.2, 1.0, h0=0.25, d=0.25, levels=3, order=3, tol=1e-3, a=1.0)
     assert sol.converged
     assert issubclass(nm.ToleranceWarning, UserWarning)
 
@@ -311,7 +311,7 @@ def test_paper_methods_report_self_convergence_without_warning():
         (dict(levels=0), "levels"),
         (dict(order=2.5), "order"),
         (dict(grading=1.5), "grading"),
-        (dict(rtol=-1.0), "rtol"),
+        (dict(tol=-1.0), "tol"),
         (dict(N=10), "N"),
         (dict(method="paper", levels=3), "levels"),
         (dict(method="paper", pz_rule="simpson"), "pz_rule"),

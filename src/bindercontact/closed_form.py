@@ -17,7 +17,6 @@ from functools import lru_cache
 import numpy as np
 
 from bindercontact._checks import broadcast, choice, poisson_ratio, positive, representable_result, shape_parameter
-from bindercontact.fastlaw import corrected, interpolated
 from bindercontact.kernels import ring_integral, ring_integral_approx
 from bindercontact.quadrature import graded_rule
 
@@ -26,9 +25,9 @@ PAPER_H_COEFFICIENTS = (5.699, -2.404, 1.495, -1.079, 0.841, -0.689)
 
 H_SOURCES = ("integral", "paper")
 H_KERNELS = ("exact", "approx", "approx-transcribed")
-NORMAL_ESTIMATES = ("best", "upper", "lower", "binder", "particle", "interpolated", "corrected")
-#: Estimates of the reduced model at closed-form cost (modules interpolated, corrected).
-REDUCED_ESTIMATES = ("interpolated", "corrected")
+NORMAL_ESTIMATES = ("best", "upper", "lower", "binder", "particle")
+#: Estimates that were served here and are now laws of their own (:mod:`bindercontact.fastlaw`).
+MOVED_ESTIMATES = {"interpolated": "bindercontact.fastlaw.interpolated", "corrected": "bindercontact.fastlaw.corrected"}
 CATALAN = 0.915965594177219015054603514932384110774
 
 
@@ -240,16 +239,15 @@ def normal_compliance(E1, nu1, E2, *, h0, d, a, estimate: str = "best", H_source
 
     ``estimate``: ``"best"`` C1z + C2z (42); ``"upper"`` C1z + b1 C2z (31);
     ``"lower"`` b2 C1z + C2z (39); ``"binder"`` C1z (20, rigid particle);
-    ``"particle"`` C2z (24, rigid binder); ``"interpolated"`` eq. (7) exactly, from
-    its table (:mod:`bindercontact.fastlaw.interpolated`); ``"corrected"`` C1z + C2z times a
-    fitted correction (:mod:`bindercontact.fastlaw.corrected`). ``H_source`` selects H in b1
+    ``"particle"`` C2z (24, rigid binder); eq. (7) itself at closed-form cost is
+    :mod:`bindercontact.fastlaw.interpolated`, C1z + C2z with a fitted correction
+    :mod:`bindercontact.fastlaw.corrected`. ``H_source`` selects H in b1
     (integral or the paper's fit). E1: particle Young's modulus; E2: binder
     constrained modulus.
     """
+    _moved(estimate, "normal")
     choice("estimate", estimate, NORMAL_ESTIMATES)
     choice("H_source", H_source, H_SOURCES)
-    if estimate in REDUCED_ESTIMATES:
-        return _reduced(estimate).normal_compliance(E1, nu1, E2, h0=h0, d=d, a=a)
     nu1, h0, d, a = _common(nu1, h0, d, a)
     E1, E2 = positive("E1", E1), positive("E2", E2)
     broadcast(E1=E1, nu1=nu1, E2=E2, h0=h0, d=d, a=a)
@@ -264,15 +262,14 @@ def tangential_compliance(G1, nu1, G2, *, h0, d, a, estimate: str = "best", H_so
     """Tangential compliance delta_x/P_x in closed form.
 
     ``"best"`` C1x + C2x (43); ``"upper"`` C1x + 2 b1/(2 - nu1) C2x (35);
-    ``"lower"`` b2 C1x + C2x (41); ``"binder"`` C1x (21); ``"particle"`` C2x (25);
-    ``"interpolated"``, ``"corrected"``: the vector model of
-    :mod:`bindercontact.reduced.tangential`, interpolated or as a corrected closed form.
+    ``"lower"`` b2 C1x + C2x (41); ``"binder"`` C1x (21); ``"particle"`` C2x (25); the
+    vector model of :mod:`bindercontact.reduced.tangential` at closed-form cost is
+    :mod:`bindercontact.fastlaw.interpolated` and :mod:`bindercontact.fastlaw.corrected`.
     G1, G2: shear moduli.
     """
+    _moved(estimate, "tangential")
     choice("estimate", estimate, NORMAL_ESTIMATES)
     choice("H_source", H_source, H_SOURCES)
-    if estimate in REDUCED_ESTIMATES:
-        return _reduced(estimate).tangential_compliance(G1, nu1, G2, h0=h0, d=d, a=a)
     nu1, h0, d, a = _common(nu1, h0, d, a)
     G1, G2 = positive("G1", G1), positive("G2", G2)
     broadcast(G1=G1, nu1=nu1, G2=G2, h0=h0, d=d, a=a)
@@ -283,9 +280,11 @@ def tangential_compliance(G1, nu1, G2, *, h0, d, a, estimate: str = "best", H_so
     return representable_result(C, ("G1", "nu1", "G2", "h0", "d", "a"), (G1, nu1, G2, h0, d, a))
 
 
-def _reduced(estimate):
-    """The module of a reduced-model estimate."""
-    return interpolated if estimate == "interpolated" else corrected
+def _moved(estimate, problem: str) -> None:
+    """Refuse an estimate that is now a law of :mod:`bindercontact.fastlaw`, naming where it went."""
+    if isinstance(estimate, str) and estimate in MOVED_ESTIMATES:
+        raise ValueError(f"estimate={estimate!r} is not a closed form (allowed: {', '.join(NORMAL_ESTIMATES)}); "
+                         f"the law is {MOVED_ESTIMATES[estimate]}.{problem}_compliance")
 
 
 def _combine(C1, C2, d, estimate, H_source, upper_factor):

@@ -297,7 +297,7 @@ def normal_law(E1, nu1, E2, *, a, h0, d, nu2=None, with_fem=False) -> NormalLaw:
         inputs=NormalInputs(E1=float(E1), nu1=float(nu1), E2=float(E2), a=float(a), h0=float(h0), d=float(d),
                             nu2=None if nu2 is None else float(nu2)),
         closed_form=closed,
-        accurate=Accurate(compliance=C, error_estimate=float(estimate), tolerance=normal.DEFAULT_RTOL,
+        accurate=Accurate(compliance=C, error_estimate=float(estimate), tolerance=normal.DEFAULT_TOL,
                           converged=bool(converged)),
         **_fast_laws("normal", (E1, nu1, E2), h0, d, a),
         spring_stiffness=_springs(C, closed.best, names, values),

@@ -62,10 +62,10 @@ rule dem_bridges:
         "../scripts/dataset.py"
 
 
-# The exact static solve's settings (dem.loading.solver_rtol) and YADE's loading settings (the
+# The exact static solve's settings (dem.loading.solver_tol) and YADE's loading settings (the
 # rest of dem.loading), shared by both scenes.
-DEM_EXACT_SOLVE = {"rtol": config["dem"]["loading"]["solver_rtol"]}
-DEM_YADE_LOADING = {k: v for k, v in section("dem.loading").items() if k != "solver_rtol"}
+DEM_EXACT_SOLVE = {"tol": config["dem"]["loading"]["solver_tol"]}
+DEM_YADE_LOADING = {k: v for k, v in section("dem.loading").items() if k != "solver_tol"}
 
 
 # Every law's stiffness from the exact static solve of the bonded network; YADE loads the

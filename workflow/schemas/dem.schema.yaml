@@ -78,9 +78,9 @@ properties:
     description: every law's stiffness by the exact static solve; the reference law's uniaxial-strain loading along each axis of the periodic cell in YADE
     type: object
     additionalProperties: false
-    required: [solver_rtol, strain, ramp_steps, check_interval, unbalanced, max_steps, damping, dt_safety, density]
+    required: [solver_tol, strain, ramp_steps, check_interval, unbalanced, max_steps, damping, dt_safety, density]
     properties:
-      solver_rtol: {type: number, exclusiveMinimum: 0, maximum: 1.0e-3, description: "conjugate gradients' tolerance on the exact solve's relative residual"}
+      solver_tol: {type: number, exclusiveMinimum: 0, maximum: 1.0e-3, description: "conjugate gradients' tolerance on the exact solve's relative residual"}
       strain:
         type: number
         minimum: -0.01

@@ -327,25 +327,25 @@ def _direct_solver(K, S, T):
     return solve
 
 
-def _solver(method: str, K, lam, vec, kept, label, spanning, rtol: float, maxiter: int | None):
+def _solver(method: str, K, lam, vec, kept, label, spanning, tol: float, maxiter: int | None):
     """rhs -> (q, iterations) solving K q = rhs on the kept directions (module docstring)."""
     if method == "direct":
         solve = _direct_solver(K, _kept_basis(vec, kept), _translations(label, spanning))
         return lambda rhs: (solve(rhs), 0)
     M = _block_jacobi(lam, vec, kept)
-    return lambda rhs: _cg(K, M, rhs, rtol, maxiter)
+    return lambda rhs: _cg(K, M, rhs, tol, maxiter)
 
 
-def _cg(K, M, rhs, rtol: float, maxiter: int | None):
+def _cg(K, M, rhs, tol: float, maxiter: int | None):
     """q with K q = rhs by preconditioned conjugate gradients, and the iteration count."""
     count = [0]
 
     def step(_):
         count[0] += 1
 
-    q, info = splinalg.cg(K, rhs, rtol=rtol, atol=0.0, M=M, maxiter=maxiter, callback=step)
+    q, info = splinalg.cg(K, rhs, rtol=tol, atol=0.0, M=M, maxiter=maxiter, callback=step)
     if info > 0:
-        raise RuntimeError(f"conjugate gradients did not reach rtol={rtol} in {info} iterations")
+        raise RuntimeError(f"conjugate gradients did not reach tol={tol} in {info} iterations")
     return q, count[0]
 
 
@@ -383,7 +383,7 @@ def _strains(strain) -> np.ndarray:
 
 
 def effective_stiffness(position, radius, cell, id1, id2, kn, ks, *, kr=None, ktw=None, strain=None,
-                        method: str = "cg", rtol: float = 1e-10, maxiter: int | None = None) -> NetworkStiffness:
+                        method: str = "cg", tol: float = 1e-10, maxiter: int | None = None) -> NetworkStiffness:
     """The relaxed 6x6 stiffness of a periodic packing of spheres bonded by linear springs.
 
     ``position`` (N, 3) m (wrapped or not), ``radius`` (N,) m, ``cell`` the sides of
@@ -393,13 +393,13 @@ def effective_stiffness(position, radius, cell, id1, id2, kn, ks, *, kr=None, kt
     ``ktw`` (N m/rad), scalars or one per bond; ``strain``: strains whose stress and
     fluctuations to return (a Voigt 6-vector with engineering shear, a symmetric 3x3, or
     a stack; default the six unit strains). ``method``: ``"cg"`` (conjugate gradients,
-    block-Jacobi preconditioned, to ``rtol`` on |K q + G e|/|G e|) or ``"direct"``
+    block-Jacobi preconditioned, to ``tol`` on |K q + G e|/|G e|) or ``"direct"``
     (sparse LU: small systems and checks; needs no collective zero-energy mode).
     Equations, conventions and units: the module docstring.
     """
     if method not in ("cg", "direct"):
         raise ValueError(f"method={method!r} is not allowed (allowed: 'cg', 'direct')")
-    positive("rtol", rtol)
+    positive("tol", tol)
     strains = _strains(strain)
     b = _bonds(position, radius, cell, id1, id2, kn, ks, kr, ktw)
     n = len(np.asarray(position))
@@ -415,7 +415,7 @@ def effective_stiffness(position, radius, cell, id1, id2, kn, ks, *, kr=None, kt
     rhs = -(B.T @ (Kc @ affine))
     lam, vec, kept = _sphere_blocks(K, n)
     kept &= spanning[:, None]
-    solve = _solver(method, K, lam, vec, kept, label, spanning, rtol, maxiter)
+    solve = _solver(method, K, lam, vec, kept, label, spanning, tol, maxiter)
     q = np.zeros((6, 6 * n))
     iterations = np.zeros(6, dtype=int)
     residual = np.zeros(6)

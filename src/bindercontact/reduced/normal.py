@@ -47,7 +47,7 @@ Methods
     use the panel's own Gauss rule. The kernel is the exact ``4K(m)/(x+y)`` with
     ``1 - m`` formed from the exact difference ``x - y = (s_y - s_x)(s_y + s_x)``.
     The result is verified against a second resolution; the relative difference
-    ``|C - C_check|/|C|`` is the error estimate. If it exceeds ``rtol`` a
+    ``|C - C_check|/|C|`` is the error estimate. If it exceeds ``tol`` a
     :class:`ToleranceWarning` is issued and the result flagged (``strict=True``
     raises instead). Defaults: 10 levels of order 10 (110 unknowns), checked
     at 14/14 (210 unknowns). Accuracy (``tests/test_normal.py``): the operator
@@ -102,7 +102,7 @@ from bindercontact.reduced.operators import nystrom_quad_operator as nystrom_qua
 METHODS = ("accurate", "paper", "paper-exact-kernel")
 
 #: Default relative tolerance of the accurate method.
-DEFAULT_RTOL = 1e-10
+DEFAULT_TOL = 1e-10
 
 #: Default resolution of the accurate method and of its check resolution.
 ACCURATE_DEFAULT = {"levels": 10, "order": 10, "grading": 0.5, "coarse": 1}
@@ -136,9 +136,9 @@ def _inputs(E1, nu1, E2, h0, d, a):
 
 
 def _resolution(method, resolution) -> dict:
-    """Validated resolution of ``method`` with defaults filled in (no rtol/strict)."""
+    """Validated resolution of ``method`` with defaults filled in (no tol/strict)."""
     defaults = ACCURATE_DEFAULT if method == "accurate" else PAPER_DEFAULT
-    allowed = set(defaults) | ({"rtol", "strict"} if method == "accurate" else set())
+    allowed = set(defaults) | ({"tol", "strict"} if method == "accurate" else set())
     unknown = sorted(set(resolution) - allowed)
     if unknown:
         raise ValueError(
@@ -217,12 +217,12 @@ def compliance_from_operator(op: DiscreteOperator, E1, nu1, E2, *, h0, d, a) -> 
     return _compliance_from_moment(Q, E1, nu1, a)
 
 
-def _check_tolerance(estimate, rtol, strict):
-    bad = ~(np.asarray(estimate) <= rtol)
+def _check_tolerance(estimate, tol, strict):
+    bad = ~(np.asarray(estimate) <= tol)
     if bad.any():
         worst = float(np.nanmax(np.where(bad, estimate, np.nan)))
         msg = (
-            f"accurate normal compliance: error estimate {worst:.2e} exceeds rtol={rtol:.1e} at "
+            f"accurate normal compliance: error estimate {worst:.2e} exceeds tol={tol:.1e} at "
             f"{int(bad.sum())} point(s); raise levels/order"
         )
         if strict:
@@ -240,13 +240,13 @@ def compliance_with_error(E1, nu1, E2, *, h0, d, a, method: str = "accurate", **
     resolution (levels + 4, order + 4) and C_check at the base one; for the paper
     methods C is at (N, M) and C_check at (2N, M) (their estimate measures
     self-convergence only, not the bias of I_a). ``converged`` is
-    ``error_estimate <= rtol``; only ``"accurate"`` warns (or raises with
+    ``error_estimate <= tol``; only ``"accurate"`` warns (or raises with
     ``strict=True``) when it fails. Units: C in length/force, the estimate
     dimensionless.
     """
     choice("method", method, METHODS)
     res = _resolution(method, resolution)
-    rtol = float(positive("rtol", resolution.get("rtol", DEFAULT_RTOL)))
+    tol = float(positive("tol", resolution.get("tol", DEFAULT_TOL)))
     strict = flag("strict", resolution.get("strict", False))
     E1, nu1, E2, h0, d, a = _inputs(E1, nu1, E2, h0, d, a)
     eps = binder_parameter(E1, nu1, E2, h0, a)
@@ -259,9 +259,9 @@ def compliance_with_error(E1, nu1, E2, *, h0, d, a, method: str = "accurate", **
         Q_alt = load_moment(_paper_op(method, res, 2 * res["N"]), eps, d)
     estimate = np.abs(Q_ref / Q_alt - 1.0)
     if method == "accurate":
-        converged = _check_tolerance(estimate, rtol, strict)
+        converged = _check_tolerance(estimate, tol, strict)
     else:
-        converged = estimate <= rtol
+        converged = estimate <= tol
     return _compliance_from_moment(Q_ref, E1, nu1, a), estimate, converged
 
 
@@ -273,12 +273,12 @@ def compliance(E1, nu1, E2, *, h0, d, a, method: str = "accurate", **resolution)
     r = 0, ``d`` shape parameter (0 <= d < 1), ``a`` contact radius; any
     consistent units, C in length/force. ``method``: ``"accurate"`` (default),
     ``"paper"``, ``"paper-exact-kernel"`` (module docstring). ``resolution``:
-    ``levels, order, grading, coarse, rtol, strict`` for ``"accurate"``;
+    ``levels, order, grading, coarse, tol, strict`` for ``"accurate"``;
     ``N, M, pz_rule`` for the paper's scheme.
 
     The accurate method always verifies itself against a finer resolution and
     warns with :class:`ToleranceWarning` (raises with ``strict=True``) where the
-    estimate exceeds ``rtol`` (default 1e-10). The paper methods return the scheme's
+    estimate exceeds ``tol`` (default 1e-10). The paper methods return the scheme's
     value at the given resolution with no error control.
     """
     choice("method", method, METHODS)

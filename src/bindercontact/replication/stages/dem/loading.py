@@ -4,7 +4,7 @@ reference law beside it, and the effective moduli.
 Every law's stiffness comes from the exact static equilibrium of the bonded network
 (:func:`bindercontact.dem.network.effective_stiffness`: the spheres, the cell, the bonds
 and that law's kn, ks; free rotations, lever arms R - delta/2 as YADE's, rattlers left
-out; conjugate gradients to ``rtol``): the relaxed 6x6 stiffness D in Voigt order. The
+out; conjugate gradients to ``tol``): the relaxed 6x6 stiffness D in Voigt order. The
 bonds are linear and never break, so the packing's response is linear and D is all of it.
 Its normal block D_kl (k, l = x, y, z: the stress sigma_kk of a uniaxial strain along l)
 and that block's inverse S give the effective Young's moduli E_l = 1/S_ll and Poisson
@@ -64,11 +64,11 @@ def normal_moduli(D):
     return 1.0 / np.diag(S), -S / np.diag(S)[None, :]
 
 
-def stiffness_dataset(bridges: xr.Dataset, rtol) -> xr.Dataset:
+def stiffness_dataset(bridges: xr.Dataset, tol) -> xr.Dataset:
     """Every law's relaxed 6x6 stiffness of the bonded packing, from the exact static solve
     (module docstring), its affine part, the solver's record and wall time per law.
 
-    ``rtol``: conjugate gradients' tolerance on |K q + G e| / |G e| of each unit strain.
+    ``tol``: conjugate gradients' tolerance on |K q + G e| / |G e| of each unit strain.
     """
     laws = [str(x) for x in bridges.law.values]
     args = (bridges.position.values, bridges.radius.values, bridges.cell.values, bridges.id1.values,
@@ -78,7 +78,7 @@ def stiffness_dataset(bridges: xr.Dataset, rtol) -> xr.Dataset:
     for law in laws:
         t0 = time.perf_counter()
         r = effective_stiffness(*args, bridges.kn.sel(law=law).values, bridges.ks.sel(law=law).values,
-                                method="cg", rtol=rtol)
+                                method="cg", tol=tol)
         fields["seconds"].append(time.perf_counter() - t0)
         for key, value in (("D", r.stiffness), ("D_affine", r.affine_stiffness), ("iterations", r.iterations),
                            ("residual", r.residual), ("asymmetry", r.stress_asymmetry), ("rattlers", r.rattlers),
@@ -106,7 +106,7 @@ def stiffness_dataset(bridges: xr.Dataset, rtol) -> xr.Dataset:
                 "voigt": ("voigt", VOIGT_NAMES, {**ONE, "long_name": "stress component (Voigt)"}),
                 "voigt_strain": ("voigt_strain", VOIGT_NAMES, {**ONE, "long_name": "unit strain (Voigt)"})},
         attrs={"title": "Relaxed stiffness of the bonded packing by contact law (exact static solve)",
-               "method": "cg", "rtol": float(rtol), "bonds": bridges.sizes["bridge"],
+               "method": "cg", "tol": float(tol), "bonds": bridges.sizes["bridge"],
                "particles": bridges.sizes["particle"], "reference_law": bridges.attrs["reference_law"]},
     )
 

@@ -26,6 +26,7 @@ import numpy as np
 import xarray as xr
 
 from bindercontact import closed_form
+from bindercontact.fastlaw import corrected, interpolated
 from bindercontact.reduced import normal, tangential
 from bindercontact.replication import claims
 from bindercontact.replication.table_validation import reference_compliance, validation_points
@@ -40,8 +41,10 @@ ONE = {"units": "1"}
 SECONDS = {"units": "s"}
 
 
-def _law(problem):
-    return closed_form.normal_compliance if problem == "normal" else closed_form.tangential_compliance
+def _law(problem, method):
+    """The fast law ``method`` of ``problem``: the closed form C1 + C2 or a law of :mod:`bindercontact.fastlaw`."""
+    module = {"best": closed_form, "corrected": corrected, "interpolated": interpolated}[method]
+    return getattr(module, f"{problem}_compliance")
 
 
 def _solver(problem, pts, i):
@@ -54,14 +57,14 @@ def _solver(problem, pts, i):
 
 def benchmark_problem(problem: str, pts: dict, repeats: int, solver_points: int, reference: dict) -> dict:
     """Timings and errors of one law at the contacts ``pts`` (see the module docstring)."""
-    law = _law(problem)
     args = (pts["ratio"], pts["nu1"], 1.0)
     joint = dict(h0=pts["h0"], d=pts["d"], a=1.0)
     n = pts["d"].size
     values, per_point = {}, {}
     for method in FAST_METHODS:
-        values[method] = law(*args, **joint, estimate=method)
-        per_point[method] = median_seconds(lambda m=method: law(*args, **joint, estimate=m), repeats) / n
+        law = _law(problem, method)
+        values[method] = law(*args, **joint)
+        per_point[method] = median_seconds(lambda law=law: law(*args, **joint), repeats) / n
     m = min(int(solver_points), n)
     _solver(problem, pts, 0)  # one untimed call: operators and quadrature rules are built once per process
     start = time.perf_counter()

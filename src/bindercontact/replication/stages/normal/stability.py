@@ -61,10 +61,10 @@ def stability_dataset(stiffness_ratio, h0_over_a, d, nu1: float, paper_N: int, p
         "rel_error_paper": (("scheme",) + dims, errs, {**ONE, "long_name": "Appendix A scheme C/C_reference - 1"}),
         "rel_error_accurate": (dims, C_acc / ref - 1.0, {**ONE, "long_name": "accurate (default) C/C_reference - 1"}),
         "error_estimate_accurate": (dims, est, {**ONE, "long_name": "accurate (default) error estimate"}),
-        "converged_accurate": (dims, conv, {**ONE, "long_name": "accurate (default) met rtol"}),
+        "converged_accurate": (dims, conv, {**ONE, "long_name": "accurate (default) met tol"}),
         "rel_error_coarse": (dims, C_c / ref - 1.0, {**ONE, "long_name": "accurate (coarse) C/C_reference - 1"}),
         "error_estimate_coarse": (dims, est_c, {**ONE, "long_name": "accurate (coarse) error estimate"}),
-        "converged_coarse": (dims, conv_c, {**ONE, "long_name": "accurate (coarse) met rtol (flag)"}),
+        "converged_coarse": (dims, conv_c, {**ONE, "long_name": "accurate (coarse) met tol (flag)"}),
         "condition_number": (("system",) + dims, cond,
                              {**ONE, "long_name": "1-norm condition number (LAPACK estimate)"}),
         "gauss_identity_error": (("gauss_M", "gauss_N"), ident,
@@ -83,7 +83,7 @@ def stability_dataset(stiffness_ratio, h0_over_a, d, nu1: float, paper_N: int, p
     )
     attrs = {"title": "Stability of the normal solvers", "nu1": float(nu1), "paper_N": int(paper_N),
              "paper_M": int(paper_M), "coarse_resolution": json.dumps(coarse, sort_keys=True),
-             "rtol": nm.DEFAULT_RTOL}
+             "tol": nm.DEFAULT_TOL}
     return xr.Dataset(data, coords=coords, attrs=attrs)
 
 
