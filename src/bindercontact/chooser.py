@@ -284,8 +284,10 @@ class _Joint:
 
     @property
     def ratio(self) -> np.ndarray:
-        """E1/E2 (normal, E2 constrained) or G1/G2: the stiffness ratio of the box."""
-        return self.particle / self.binder
+        """E1/E2 (normal, E2 constrained) or G1/G2: the stiffness ratio of the box (inf beyond float64:
+        outside the box; the laws name such inputs themselves)."""
+        with np.errstate(over="ignore", divide="ignore"):
+            return self.particle / self.binder
 
     @property
     def geometry(self) -> dict:
@@ -308,7 +310,10 @@ def _joint(problem, particle, nu1, binder, G2, h0, d, a, nu2, nu2_given) -> _Joi
     """The joint of one load, with the interpolated reduced model and (given nu2) its envelope."""
     reduced = tuple(np.asarray(x) for x in getattr(interpolated, f"{problem}_compliance_with_bound")(
         particle, nu1, binder, h0=h0, d=d, a=a))
-    e_m = envelope.modelling_bound(problem, h0 / a, nu2, particle / binder, d, nu1) if nu2_given else None
+    joint = _Joint(problem, particle, nu1, binder, G2, nu2, h0, d, a, reduced, None)
+    if not nu2_given:
+        return joint
+    e_m = envelope.modelling_bound(problem, h0 / a, nu2, joint.ratio, d, nu1)
     return _Joint(problem, particle, nu1, binder, G2, nu2, h0, d, a, reduced, e_m)
 
 
