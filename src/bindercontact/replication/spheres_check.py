@@ -31,7 +31,7 @@ def normal_compliance_generic(E1, nu1, E2, R, a, h0=0.0, gap: str = "sphere", le
     E1, E2, nu1 = float(positive("E1", E1)), float(positive("E2", E2)), float(poisson_ratio("nu1", nu1))
     R, a, h0 = (float(v) for v in checked_geometry(R, a, h0, gap))
     op = normal.nystrom_quad_operator(levels, order)
-    beta = np.pi * E1 / ((1.0 - nu1**2) * E2) * half_gap(a * op.x, R, h0, gap) / a
+    beta = np.pi * E1 / ((1.0 - nu1**2) * E2) * (half_gap(a * op.x, R, h0, gap) / a)
     q = np.linalg.solve(np.asarray(op.matrix) + np.diag(beta), np.ones(op.size))
     return (1.0 - nu1**2) / (2.0 * np.pi**2 * a * E1 * float(op.moment @ q))
 
@@ -43,7 +43,7 @@ def tangential_compliance_generic(G1, nu1, G2, R, a, h0=0.0, gap: str = "sphere"
     R, a, h0 = (float(v) for v in checked_geometry(R, a, h0, gap))
     key = (levels, order, grading, interior)
     mesh = tangential.make_mesh(*key)
-    kappa = np.diag((G1 / G2) * half_gap(a * mesh.nodes, R, h0, gap) / a)
+    kappa = np.diag((G1 / G2) * (half_gap(a * mesh.nodes, R, h0, gap) / a))
     L0, L2, Tm2, T0 = (tangential.operator_matrix(key, kind, m)
                        for kind, m in (("L", 0), ("L", 2), ("T", -2), ("T", 0)))
     A = np.block([[(1 - nu / 2) * L0 + kappa, (nu / 2) * Tm2], [(nu / 2) * T0, (1 - nu / 2) * L2 + kappa]])
