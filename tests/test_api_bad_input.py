@@ -60,7 +60,7 @@ TABLE = [
     row(normal.compliance, NORMAL | dict(levels=0), "levels=", "0", "allowed: an integer >= 1"),
     row(normal.compliance, NORMAL | dict(order=2.5), "order=", "2.5", "allowed: an integer >= 2"),
     row(normal.compliance, NORMAL | dict(grading=1.5), "grading=", "1.5", "allowed: grading in (0.0, 1.0)"),
-    row(normal.compliance, NORMAL | dict(rtol=0.0), "rtol=", "0.0", "allowed: rtol > 0"),
+    row(normal.compliance, NORMAL | dict(tol=0.0), "tol=", "0.0", "allowed: tol > 0"),
     row(normal.compliance, NORMAL | dict(panels=4), "resolution=", "'panels'", "allowed: ['coarse'"),
     row(normal.compliance, NORMAL | dict(method="paper", levels=3), "resolution=", "'levels'", "allowed: ['M'"),
     row(normal.compliance, NORMAL | dict(method="paper", pz_rule="simpson"), "pz_rule=", "'simpson'",

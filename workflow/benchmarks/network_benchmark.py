@@ -5,7 +5,7 @@ Usage (run with OPENBLAS_NUM_THREADS=1 OMP_NUM_THREADS=1 for one core):
     python workflow/benchmarks/network_benchmark.py [--bridges results/dem/bridges.nc] [--sizes 10 20 27]
         [--repeats 3]
 
-Times ``effective_stiffness`` (six unit strains, block-Jacobi CG to rtol 1e-10) on the
+Times ``effective_stiffness`` (six unit strains, block-Jacobi CG to tol 1e-10) on the
 DEM stage's packing (every law in ``bridges.nc``, if given) and on jittered simple cubic
 lattices of n^3 spheres (bonds to the 6 face and 12 edge neighbours, random radii and
 stiffnesses), and prints the median wall time of ``repeats`` solves, the CG iterations

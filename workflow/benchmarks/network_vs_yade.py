@@ -13,7 +13,7 @@ the static solve) is of one law, the scene's reference law. For that law in ``br
 unbalanced-force threshold). Prints D_static / D_yade - 1 on the diagonal and off it, YADE's
 own asymmetry (D_kl - D_lk, relative) and its final unbalanced forces. YADE's D carries the
 strain's second-order terms (relative size of order the imposed strain) and the residual of
-its relaxation; the static solve is linear and held to rtol 1e-10.
+its relaxation; the static solve is linear and held to tol 1e-10.
 """
 
 import argparse

@@ -33,7 +33,7 @@ from scipy.spatial import cKDTree
 
 from bindercontact import closed_form as cf
 from bindercontact import geometry
-from bindercontact.fastlaw import envelope, layer_interpolated
+from bindercontact.fastlaw import corrected, envelope, interpolated, layer_interpolated
 from bindercontact.layer import normal as layer
 from bindercontact.layer import tangential as layer_tangential
 from bindercontact.moduli import constrained_modulus, shear_modulus
@@ -99,6 +99,10 @@ def _law_compliances(law, E1, nu1, G2, nu2, h0, d, a, modes_less=0):
     if law == "layer_interpolated":
         return (layer_interpolated.normal_compliance(E1, nu1, M2, h0=h0, d=d, a=a, nu2=nu2),
                 layer_interpolated.tangential_compliance(G1, nu1, G2, h0=h0, d=d, a=a, nu2=nu2))
+    if law in ("corrected", "interpolated"):
+        fast = corrected if law == "corrected" else interpolated
+        return (fast.normal_compliance(E1, nu1, M2, h0=h0, d=d, a=a),
+                fast.tangential_compliance(G1, nu1, G2, h0=h0, d=d, a=a))
     return (cf.normal_compliance(E1, nu1, M2, h0=h0, d=d, a=a, estimate=law),
             cf.tangential_compliance(G1, nu1, G2, h0=h0, d=d, a=a, estimate=law))
 
