@@ -136,11 +136,11 @@ def _most_accurate(values, bounds, shape) -> ChosenLaw:
     return ChosenLaw(C, 1.0 / (2.0 * C), err, model, bounds, None, True, note)
 
 
-def _choose(joint: _Joint, rtol, allow_fem, nu2_given: bool) -> ChosenLaw:
+def _choose(joint: _Joint, rtol, allow_fem) -> ChosenLaw:
     """Each element served by the first model of :data:`METHODS` whose bound meets ``rtol``
     (without ``rtol``: the table-cost model of smallest bound); a :class:`ChosenLaw`."""
     shape = joint.reduced[0].shape
-    if not nu2_given:
+    if joint.envelope is None:  # nu2 not given
         C = joint.reduced[0]
         return ChosenLaw(C, 1.0 / (2.0 * C), np.full(shape, np.nan), np.full(shape, "interpolated", dtype=object),
                          {}, None, False, "nu2 not given: the modelling error against full elasticity is unknown; "
@@ -284,10 +284,8 @@ class _Joint:
 
     @property
     def ratio(self) -> np.ndarray:
-        """E1/E2 (normal, E2 constrained) or G1/G2: the stiffness ratio of the box (inf beyond float64:
-        outside the box; the laws name such inputs themselves)."""
-        with np.errstate(over="ignore", divide="ignore"):
-            return self.particle / self.binder
+        """E1/E2 (normal, E2 constrained) or G1/G2: the stiffness ratio of the box."""
+        return _stiffness_ratio(self.particle, self.binder)
 
     @property
     def geometry(self) -> dict:
@@ -310,11 +308,15 @@ def _joint(problem, particle, nu1, binder, G2, h0, d, a, nu2, nu2_given) -> _Joi
     """The joint of one load, with the interpolated reduced model and (given nu2) its envelope."""
     reduced = tuple(np.asarray(x) for x in getattr(interpolated, f"{problem}_compliance_with_bound")(
         particle, nu1, binder, h0=h0, d=d, a=a))
-    joint = _Joint(problem, particle, nu1, binder, G2, nu2, h0, d, a, reduced, None)
-    if not nu2_given:
-        return joint
-    e_m = envelope.modelling_bound(problem, h0 / a, nu2, joint.ratio, d, nu1)
+    ratio = _stiffness_ratio(particle, binder)
+    e_m = envelope.modelling_bound(problem, h0 / a, nu2, ratio, d, nu1) if nu2_given else None
     return _Joint(problem, particle, nu1, binder, G2, nu2, h0, d, a, reduced, e_m)
+
+
+def _stiffness_ratio(particle, binder) -> np.ndarray:
+    """particle/binder modulus; inf beyond float64 (outside the box: the laws name such inputs themselves)."""
+    with np.errstate(over="ignore", divide="ignore"):
+        return particle / binder
 
 
 # ------------------------------------------------------------ the models ------
@@ -418,7 +420,7 @@ def normal(E1, nu1, E2, *, h0, d, a, nu2=None, rtol=None, allow_fem=False) -> Ch
     E1, nu1, E2, h0, d, a, nu2_a = arrays
     G2 = moduli.shear_from_constrained(E2, nu2_a)
     joint = _joint("normal", E1, nu1, E2, G2, h0, d, a, nu2_a, nu2 is not None)
-    return _choose(joint, rtol, flag("allow_fem", allow_fem), nu2 is not None)
+    return _choose(joint, rtol, flag("allow_fem", allow_fem))
 
 
 def tangential(G1, nu1, G2, *, h0, d, a, nu2=None, rtol=None, allow_fem=False) -> ChosenLaw:
@@ -434,4 +436,4 @@ def tangential(G1, nu1, G2, *, h0, d, a, nu2=None, rtol=None, allow_fem=False) -
                        nu2=poisson_ratio("nu2", 0.0 if nu2 is None else nu2))
     G1, nu1, G2, h0, d, a, nu2_a = arrays
     joint = _joint("tangential", G1, nu1, G2, G2, h0, d, a, nu2_a, nu2 is not None)
-    return _choose(joint, rtol, flag("allow_fem", allow_fem), nu2 is not None)
+    return _choose(joint, rtol, flag("allow_fem", allow_fem))
