@@ -216,7 +216,9 @@ layer:
     # into n_chunks jobs, the table's bound = factor x the largest error on the
     # calibration points (rounded up), the relative margin on the tabulated layer bound,
     # the held-out validation's random points (per problem) and seed, and its benchmark:
-    # contacts per timed call of the tabulated law and the number of timed calls.
+    # contacts per timed call of the tabulated law and the number of timed calls. The
+    # default build rebuilds only a seeded slice of the nodes (n_nodes per problem) and
+    # compares the package table with it there; `snakemake layer_tables` rebuilds them all.
     counts:
       normal: {h0_over_a: 8, nu2: 8, log10_ratio: 15, d: 6, nu1: 5}
       tangential: {h0_over_a: 7, nu2: 5, log10_ratio: 15, d: 6, nu1: 6}
@@ -229,6 +231,7 @@ layer:
     seed: 2029
     timed_contacts: 100000
     timed_repeats: 5
+    slice: {n_nodes: 64, seed: 7}
 law:
   envelope:
     # Modelling-error envelope of the reduced models (nodes in h0/a, nu2, log10 ratio; max
@@ -437,6 +440,10 @@ dem:
     G2: 4.0e+9
     nu2: 0.25
     repeats: 5
+    # The reference law (layer) at every bridge: solved at Chebyshev nodes in ln(h0/a) and d
+    # over the bridges' span and interpolated (20 x 8 nodes: 1e-11 of the direct solves on
+    # this scene), checked by direct solves at n_check seeded bridges.
+    reference: {counts: {h0_over_a: 20, d: 8}, n_check: 48, seed: 3}
   loading:
     # Every law's stiffness by the exact static solve of the bonded network (conjugate
     # gradients to solver_tol), and YADE's uniaxial-strain loading along each axis of the
@@ -467,3 +474,6 @@ dem:
     G2: 2.9e+10
     nu2: 0.318
     repeats: 5
+    # The reference law (grain) at every bond: Chebyshev nodes in alpha = a/R over the
+    # bonds' span (16 nodes: 4e-14 of the direct solves on this scene), n_check checked bonds.
+    reference: {counts: {alpha: 16}, n_check: 24, seed: 3}

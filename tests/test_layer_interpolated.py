@@ -55,9 +55,8 @@ def test_package_nodes_regenerate_from_the_layer_solver(problem):
     is the solver's there, so the table and the solver cannot drift apart. Tolerances: the
     spread over BLAS kernels (:mod:`bindercontact.replication.reproducibility`)."""
     t = li.load_table(problem)
-    total = int(np.prod(t.counts))
-    index = np.random.default_rng(5).choice(total, 3, replace=False)
-    coords = [np.concatenate(c) for c in zip(*(lt.node_coordinates(problem, t.counts, i, i + 1) for i in index))]
+    index = lt.slice_nodes(t.counts, 3, 5)
+    coords = lt.nodes_at(problem, t.counts, index)
     q, b = lt.layer_values(problem, coords)
     np.testing.assert_allclose(t.q(coords), q, rtol=0, atol=reproducibility.LAYER_TABLE_Q)
     flat = np.unravel_index(index, t.counts)

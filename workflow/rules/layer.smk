@@ -102,8 +102,10 @@ rule adequacy_layer_tangential:
 # The layer model at closed-form cost (bindercontact.fastlaw.layer_interpolated): its table built
 # from the layer model's node solves (`layer_table_chunk`, n_chunks jobs per problem),
 # written by `layer_table_file` to results/ (never into the package: `make layer-tables`
-# copies it to src/bindercontact/data/layer_table/), and the package tables' held-out
-# validation against the layer model and the rebuild (`layer_table_validation`).
+# copies it to src/bindercontact/data/layer_table/); the full rebuild is the target
+# `layer_tables`, not part of `all`. By default a seeded slice of the nodes is rebuilt
+# (`layer_table_slice`) and, with held-out points, validates the package tables
+# (`layer_table_validation`).
 
 
 rule layer_table_chunk:
@@ -152,10 +154,28 @@ rule layer_tables:
         expand(f"{LAYER_TABLE}/{{problem}}.npz", problem=("normal", "tangential")),
 
 
+rule layer_table_slice:
+    wildcard_constraints:
+        problem="normal|tangential",
+    output:
+        nc=f"{LAYER_TABLE}/slice_{{problem}}.nc",
+    params:
+        builder="stages.layer:layer_table_slice_dataset",
+        cfg=lambda wildcards: {"problem": wildcards.problem, "counts": layer_table_counts(wildcards.problem),
+                               **section("layer.table.slice")},
+    log:
+        f"{LOGS}/layer_table_slice_{{problem}}.log",
+    benchmark:
+        f"{BENCHMARKS}/layer_table_slice/{{problem}}.tsv",
+    conda:
+        ENV
+    script:
+        "../scripts/dataset.py"
+
+
 rule layer_table_validation:
     input:
-        [expand(f"{LAYER_TABLE}/nodes/{problem}_{{chunk}}.nc", chunk=range(config["layer"]["table"]["n_chunks"]))
-         for problem in ("normal", "tangential")],
+        expand(f"{LAYER_TABLE}/slice_{{problem}}.nc", problem=("normal", "tangential")),
     output:
         nc=f"{LAYER}/table_validation.nc",
     params:

@@ -45,7 +45,7 @@ properties:
     description: the bridge rule (gaps in mean radii, binder volume in mean particle volumes) and the materials (Pa)
     type: object
     additionalProperties: false
-    required: [min_gap, gap_threshold, binder_volume, d_max, E1, nu1, G2, nu2, repeats]
+    required: [min_gap, gap_threshold, binder_volume, d_max, E1, nu1, G2, nu2, repeats, reference]
     properties:
       min_gap:
         type: number
@@ -74,6 +74,7 @@ properties:
         description: binder shear modulus (Pa)
       nu2: {$ref: '#/definitions/poisson_ratio'}
       repeats: {$ref: '#/definitions/repeats'}
+      reference: {$ref: '#/definitions/film_reference'}
   loading:
     description: every law's stiffness by the exact static solve; the reference law's uniaxial-strain loading along each axis of the periodic cell in YADE
     type: object
@@ -115,7 +116,7 @@ properties:
       = 0), the materials (Pa)'
     type: object
     additionalProperties: false
-    required: [contact_threshold, cement_volume, E1, nu1, G2, nu2, repeats]
+    required: [contact_threshold, cement_volume, E1, nu1, G2, nu2, repeats, reference]
     properties:
       contact_threshold:
         type: number
@@ -140,3 +141,34 @@ properties:
         description: cement shear modulus (Pa)
       nu2: {$ref: '#/definitions/poisson_ratio'}
       repeats: {$ref: '#/definitions/repeats'}
+      reference: {$ref: '#/definitions/cement_reference'}
+definitions:
+  film_reference:
+    description: the film scene's reference law (layer) at every bridge by Chebyshev interpolation in ln(h0/a) and d, checked by direct solves
+    type: object
+    additionalProperties: false
+    required: [counts, n_check, seed]
+    properties:
+      counts:
+        type: object
+        additionalProperties: false
+        required: [h0_over_a, d]
+        properties:
+          h0_over_a: {type: integer, minimum: 2, maximum: 64, description: nodes in ln(h0/a)}
+          d: {type: integer, minimum: 2, maximum: 64}
+      n_check: {type: integer, minimum: 1, description: bridges also solved directly}
+      seed: {type: integer, minimum: 0}
+  cement_reference:
+    description: the cemented scene's reference law (grain) at every bond by Chebyshev interpolation in alpha = a/R, checked by direct solves
+    type: object
+    additionalProperties: false
+    required: [counts, n_check, seed]
+    properties:
+      counts:
+        type: object
+        additionalProperties: false
+        required: [alpha]
+        properties:
+          alpha: {type: integer, minimum: 2, maximum: 64}
+      n_check: {type: integer, minimum: 1, description: bonds also solved directly}
+      seed: {type: integer, minimum: 0}

@@ -103,7 +103,7 @@ properties:
     type: object
     additionalProperties: false
     required: [counts, n_chunks, calibration_points, calibration_seed, factor, layer_margin, n_points, seed, timed_contacts,
-      timed_repeats]
+      timed_repeats, slice]
     properties:
       counts:
         type: object
@@ -142,3 +142,11 @@ properties:
         minimum: 1
         description: contacts of each timed call of the tabulated law
       timed_repeats: {type: integer, minimum: 1, description: timed calls (median taken)}
+      slice:
+        description: the seeded sample of the table's nodes the default build rebuilds and compares
+        type: object
+        additionalProperties: false
+        required: [n_nodes, seed]
+        properties:
+          n_nodes: {type: integer, minimum: 1, description: nodes per problem}
+          seed: {type: integer, minimum: 0}

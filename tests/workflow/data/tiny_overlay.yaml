@@ -131,6 +131,7 @@ layer:
     n_points: 3
     timed_contacts: 1000
     timed_repeats: 2
+    slice: {n_nodes: 2}
 law:
   envelope:
     h0_over_a: [0.01, 0.25]
@@ -189,6 +190,6 @@ dvorkin:
     axis_lambdas: [10.0, 100.0, 1000.0]
 dem:
   packing: {n: 80, max_steps: 50000}
-  bridges: {gap_threshold: 0.3, binder_volume: 0.0005, repeats: 2}
+  bridges: {gap_threshold: 0.3, binder_volume: 0.0005, repeats: 2, reference: {counts: {h0_over_a: 4, d: 3}, n_check: 4}}
   loading: {ramp_steps: 100, max_steps: 20000}
-  cement: {contact_threshold: 0.3, repeats: 2}
+  cement: {contact_threshold: 0.3, repeats: 2, reference: {counts: {alpha: 4}, n_check: 3}}

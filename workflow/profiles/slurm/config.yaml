@@ -43,6 +43,7 @@ set-resources:
   model_choice: {runtime: 10, mem_mb: 2000}
   layer_table_chunk: {runtime: 10, mem_mb: 2000}
   layer_table_file: {runtime: 10, mem_mb: 2000}
+  layer_table_slice: {runtime: 10, mem_mb: 2000}
   layer_table_validation: {runtime: 10, mem_mb: 2000}
   adequacy_map_chunk: {runtime: 30, mem_mb: 2000}
   adequacy_tangential: {runtime: 30, mem_mb: 3000}

@@ -59,16 +59,16 @@
   where: "not in the paper"
   statement: "the normal layer model at closed-form cost (reduced model times a tabulated correction) stays within its stated bound of the layer model"
   paper_value: "not in the paper"
-  method: "random points of the box (seed not used to build the table or set its bound): |C_table/C_layer - 1| against the table's bound, the layer bound 2 x estimate + 1e-4 against its tabulated value; package coefficients against the rebuild from the node solves"
-  tolerance: "reproduced if every held-out point is within both parts of the bound, the package coefficients equal the rebuild's to 2e-11 and its layer bound nodes to 2e-9 (the largest spreads measured over BLAS kernels, 1.1e-12 and 1.3e-10, times 10, rounded up)"
+  method: "random points of the box (seed not used to build the table or set its bound): |C_table/C_layer - 1| against the table's bound, the layer bound 2 x estimate + 1e-4 against its tabulated value; the package table against the layer model recomputed at a seeded slice of its nodes (config layer.table.slice; the full rebuild is the target layer_tables), where Chebyshev interpolation is exact"
+  tolerance: "reproduced if every held-out point is within both parts of the bound, the package table gives the rebuilt q at the slice's nodes to 5e-10 and its layer bound nodes to 2e-9 (the largest spreads measured over BLAS kernels, 4.0e-11 and 1.3e-10, times 10, rounded up)"
 - id: layer-table-tangential
   stage: layer
   set: table
   where: "not in the paper"
   statement: "the tangential layer model at closed-form cost (reduced model times a tabulated correction) stays within its stated bound of the layer model"
   paper_value: "not in the paper"
-  method: "random points of the box (seed not used to build the table or set its bound): |C_table/C_layer - 1| against the table's bound, the layer bound 2 x estimate + 1e-4 against its tabulated value; package coefficients against the rebuild from the node solves"
-  tolerance: "reproduced if every held-out point is within both parts of the bound, the package coefficients equal the rebuild's to 2e-11 and its layer bound nodes to 2e-9 (the largest spreads measured over BLAS kernels, 1.1e-12 and 1.3e-10, times 10, rounded up)"
+  method: "random points of the box (seed not used to build the table or set its bound): |C_table/C_layer - 1| against the table's bound, the layer bound 2 x estimate + 1e-4 against its tabulated value; the package table against the layer model recomputed at a seeded slice of its nodes (config layer.table.slice; the full rebuild is the target layer_tables), where Chebyshev interpolation is exact"
+  tolerance: "reproduced if every held-out point is within both parts of the bound, the package table gives the rebuilt q at the slice's nodes to 5e-10 and its layer bound nodes to 2e-9 (the largest spreads measured over BLAS kernels, 4.0e-11 and 1.3e-10, times 10, rounded up)"
 - id: layer-table-cost
   stage: layer
   set: table

@@ -20,7 +20,10 @@ the median wall time of one vectorised call for all bridges, per bridge (s). The
 reference law ``layer`` (the edge-aware binder model, normal and tangential) is
 validated against FEM in the box :data:`bindercontact.fastlaw.envelope.BOX`; each bridge is
 flagged inside or outside it, and each layer compliance carries its error estimate
-(modes n against n - 2).
+(modes n against n - 2). The reference law is solved at the Chebyshev nodes of the
+bridges' span in (ln(h0/a), d) and interpolated to every bridge, with its measured
+interpolation error added to the estimate (:mod:`.reference`); its cost is that of the
+direct solves at the checked bridges.
 """
 
 from __future__ import annotations
@@ -38,6 +41,7 @@ from bindercontact.layer import normal as layer
 from bindercontact.layer import tangential as layer_tangential
 from bindercontact.moduli import constrained_modulus, shear_modulus
 from bindercontact.replication.stages.dem import LAWS, REFERENCE
+from bindercontact.replication.stages.dem.reference import interpolated_law
 from bindercontact.replication.stages.dem.yade_run import run_scene
 from bindercontact.replication.timing import median_seconds
 
@@ -107,6 +111,21 @@ def _law_compliances(law, E1, nu1, G2, nu2, h0, d, a, modes_less=0):
             cf.tangential_compliance(G1, nu1, G2, h0=h0, d=d, a=a, estimate=law))
 
 
+def layer_reference(E1, nu1, G2, nu2, h0, d, a, counts, n_check, seed):
+    """The reference law ``layer`` at every bridge by interpolation (:mod:`.reference`):
+    (C_normal, C_tangential, error_normal, error_tangential, interpolation error, checked
+    bridges, seconds per bridge of the direct solve); compliances in m/N, the rest dimensionless."""
+    def at_modes(modes_less):
+        def solve(x, d):  # a = 1 m: C a G2 depends on (h0/a, d) only, so C = C(a = 1)/a
+            return _law_compliances("layer", E1, nu1, G2, nu2, np.exp(x), d, 1.0, modes_less=modes_less)
+        return interpolated_law(solve, (np.log(h0 / a), d), (counts["h0_over_a"], counts["d"]), n_check, seed)
+    full, check = at_modes(0), at_modes(2)
+    error = max(full.error, check.error)
+    (Cn, Ct), (Cn2, Ct2) = ([C / a for C in r.values] for r in (full, check))
+    return (Cn, Ct, np.abs(Cn - Cn2) / Cn + 2.0 * error, np.abs(Ct - Ct2) / Ct + 2.0 * error, error, full.checked,
+            full.seconds_per_bridge)
+
+
 def in_validated_box(E1, nu1, G2, nu2, h0, d, a) -> np.ndarray:
     """True for bridges inside :data:`bindercontact.fastlaw.envelope.BOX` for both loads
     (normal ratio E1/M2, tangential G1/G2)."""
@@ -115,13 +134,16 @@ def in_validated_box(E1, nu1, G2, nu2, h0, d, a) -> np.ndarray:
 
 
 def bridges_dataset(packing: xr.Dataset, min_gap, gap_threshold, binder_volume, d_max, E1, nu1, G2, nu2,
-                    repeats) -> xr.Dataset:
+                    repeats, reference) -> xr.Dataset:
     """The bridges of the packing (module docstring) with each law's kn, ks and cost.
 
     ``E1, G2`` (Pa), ``nu1, nu2``: particle and binder; ``repeats``: timed repeats of
-    each law's call (the layer law, about 50 ms a bridge for both loads, is timed
-    once). The layer law's error estimates (modes n against n - 2) and whether each
-    bridge lies in its validated box are kept per bridge.
+    each law's call; ``reference``: the reference law's interpolation (``counts``, nodes in
+    ln(h0/a) and d by the keys ``h0_over_a``, ``d``; ``n_check`` checked bridges and their
+    ``seed``; :func:`layer_reference`),
+    its cost the direct solve's. The layer law's error estimates (modes n against n - 2,
+    plus twice the interpolation's measured error) and whether each bridge lies in its
+    validated box are kept per bridge.
     """
     pos, cell = packing.position.values, packing.cell.values
     r0 = packing.radius.values
@@ -136,21 +158,21 @@ def bridges_dataset(packing: xr.Dataset, min_gap, gap_threshold, binder_volume, 
     volume = binder_volume * 4.0 / 3.0 * np.pi * np.mean(radius**3)
     b = geometry.bridge(radius[i], radius[j], g, volume=volume, d_max=d_max)
     a, h0, d, capped = b.a, b.h0, b.d, b.capped
+    t0 = time.perf_counter()
+    Cn_ref, Ct_ref, layer_err, layer_err_t, interp_err, checked, ref_cost = layer_reference(
+        E1, nu1, G2, nu2, h0, d, a, **reference)
+    t_ref = time.perf_counter() - t0
     kn, ks, cost = [], [], []
     for law in LAWS:
-        t0 = time.perf_counter()
-        Cn, Ct = _law_compliances(law, E1, nu1, G2, nu2, h0, d, a)
-        seconds = time.perf_counter() - t0
-        if law != "layer":  # the layer law (~50 ms a bridge) is timed by its one call
-            seconds = median_seconds(lambda law=law: _law_compliances(law, E1, nu1, G2, nu2, h0, d, a), repeats)
-        cost.append(seconds / len(a))
+        if law == REFERENCE:
+            Cn, Ct, seconds = Cn_ref, Ct_ref, ref_cost
+        else:
+            Cn, Ct = _law_compliances(law, E1, nu1, G2, nu2, h0, d, a)
+            seconds = median_seconds(lambda law=law: _law_compliances(law, E1, nu1, G2, nu2, h0, d, a),
+                                     repeats) / len(a)
+        cost.append(seconds)
         kn.append(1.0 / (2.0 * Cn))
         ks.append(1.0 / (2.0 * Ct))
-    t0 = time.perf_counter()
-    Cn_check, Ct_check = _law_compliances("layer", E1, nu1, G2, nu2, h0, d, a, modes_less=2)
-    t_err = time.perf_counter() - t0
-    layer_err = np.abs(1.0 / (2.0 * kn[-1]) - Cn_check) * 2.0 * kn[-1]
-    layer_err_t = np.abs(1.0 / (2.0 * ks[-1]) - Ct_check) * 2.0 * ks[-1]
     inside = in_validated_box(E1, nu1, G2, nu2, h0, d, a)
     bridge = {"dims": "bridge"}
     k_attrs = {"units": "N/m"}
@@ -177,7 +199,13 @@ def bridges_dataset(packing: xr.Dataset, min_gap, gap_threshold, binder_volume, 
                                  {**ONE, "long_name": "bridge inside the layer law's validated box (1 = yes)"}),
             "seconds_per_bridge": ("law", np.array(cost), {"units": "s", "long_name": "wall time per bridge "
                                                            "(median of a vectorised call for all bridges)"}),
-            "layer_error_seconds": ((), t_err, {"units": "s", "long_name": "wall time of the layer law's estimates"}),
+            "reference_seconds": ((), t_ref, {"units": "s", "long_name": "wall time of the reference law at every "
+                                                                     "bridge (nodes, interpolation, checks)"}),
+            "reference_interpolation_error": ((), interp_err, {**ONE, "long_name": "largest |C_interpolated/C_direct "
+                                                                               "- 1| of the reference law at the "
+                                                                               "checked bridges"}),
+            "reference_checked": ("checked", checked, {**ONE, "long_name": "bridges where the reference law was "
+                                                                          "also solved directly"}),
         },
         coords={"law": ("law", list(LAWS), {**ONE, "long_name": "contact law"}),
                 "particle": packing.particle, "xyz": packing.xyz},

@@ -50,7 +50,10 @@ shear modulus (Pa):
 * ``grain``, the reference: the exact reduced model for touching grains, the accurate
   values of :func:`bindercontact.grains.law.normal_grain_law` and
   :func:`~bindercontact.grains.law.tangential_grain_law` (sphere gap, h0 = 0; the
-  sphere-gap solver's relative error estimate, held to 1e-8, kept per bridge);
+  sphere-gap solver's relative error estimate, held to 1e-8, kept per bridge), solved at
+  the Chebyshev nodes of the bonds' span in alpha and interpolated to every bond (C R G2
+  depends on alpha alone; :mod:`.reference`), the interpolation's measured error added to
+  the estimate;
 * ``grain_closed_form``: the closed form C1 + C2 with the binder term over the actual
   gap, the one :mod:`bindercontact.grains.law` returns; at h0 = 0 the binder term is
   zero and C = C2 = (1 - nu1^2)/(2 a E1) (normal), (2 - nu1)/(8 a G1) (tangential);
@@ -96,6 +99,7 @@ from bindercontact.reduced import spheres
 from bindercontact.replication.stages.dem import CEMENT_LAWS, CEMENT_REFERENCE
 from bindercontact.replication.stages.dem.bridges import pairs_within
 from bindercontact.replication.stages.dem.loading import law_moduli
+from bindercontact.replication.stages.dem.reference import interpolated_law
 from bindercontact.replication.timing import median_seconds
 
 ONE = {"units": "1"}
@@ -150,6 +154,19 @@ def grain_compliances(E1, nu1, M2, G2, R, a):
     return tuple(out)
 
 
+def grain_reference(E1, nu1, M2, G2, R, a, counts, n_check, seed):
+    """The ``grain`` law at every bond by interpolation in alpha = a/R (:mod:`.reference`):
+    (C_z, C_x, error_z, error_x, interpolation error, checked bonds, seconds per bond of the
+    direct solve); compliances in m/N, the rest dimensionless. The estimates are the solver's
+    largest over the nodes and checked bonds plus the interpolation's measured error."""
+    def solve(alpha):  # R = 1 m: C R G2 depends on alpha only, so C = C(R = 1)/R
+        return grain_compliances(E1, nu1, M2, G2, np.ones_like(alpha), alpha)
+    r = interpolated_law(solve, (a / R,), (counts["alpha"],), n_check, seed, n_compliances=2)
+    one = np.ones_like(a)
+    return (r.values[0] / R, r.values[1] / R, (r.estimates[0] + r.error) * one, (r.estimates[1] + r.error) * one,
+            r.error, r.checked, r.seconds_per_bridge)
+
+
 def grain_closed_form_compliances(E1, nu1, M2, G2, R, a):
     """The ``grain_closed_form`` law: (C_z, C_x) = C1 + C2 with C1 over the actual gap (0 at h0 = 0), m/N."""
     G1 = shear_modulus(E1, nu1)
@@ -172,12 +189,14 @@ def _cheap_law(law):
 
 
 def cement_bridges_dataset(packing: xr.Dataset, contact_threshold, cement_volume, E1, nu1, G2, nu2,
-                           repeats) -> xr.Dataset:
+                           repeats, reference) -> xr.Dataset:
     """The cement bonds of the packing (module docstring) with each law's kn, ks and cost.
 
     ``contact_threshold``: gap below which a pair touches (mean radii); ``cement_volume``:
     cement per contact (mean particle volumes); ``E1`` (Pa), ``nu1``: the grain;
-    ``G2`` (Pa), ``nu2``: the cement; ``repeats``: timed repeats of the cheap laws.
+    ``G2`` (Pa), ``nu2``: the cement; ``repeats``: timed repeats of the cheap laws;
+    ``reference``: the reference law's interpolation (``counts``: nodes in alpha by the key ``alpha``; ``n_check``
+    checked bonds and their ``seed``; :func:`grain_reference`), its cost the direct solve's.
     """
     pos, cell = packing.position.values, packing.cell.values
     scale, radius, i, j, g = touching_pairs(pos, packing.radius.values, cell, contact_threshold)
@@ -188,8 +207,8 @@ def cement_bridges_dataset(packing: xr.Dataset, contact_threshold, cement_volume
     args = (E1, nu1, M2, G2, R, a)
     kn, ks, cost = {}, {}, {}
     t0 = time.perf_counter()
-    Cz, Cx, err_z, err_x = grain_compliances(*args)
-    cost["grain"] = (time.perf_counter() - t0) / len(a)
+    Cz, Cx, err_z, err_x, interp_err, checked, cost["grain"] = grain_reference(*args, **reference)
+    t_ref = time.perf_counter() - t0
     kn["grain"], ks["grain"] = 0.5 / Cz, 0.5 / Cx
     for law in CEMENT_LAWS:
         if law != CEMENT_REFERENCE:
@@ -218,6 +237,13 @@ def cement_bridges_dataset(packing: xr.Dataset, contact_threshold, cement_volume
                                                                           "tangential compliance"}),
             "seconds_per_bridge": ("law", np.array([cost[law] for law in CEMENT_LAWS]),
                                    {"units": "s", "long_name": "wall time per bridge of computing kn and ks"}),
+            "reference_seconds": ((), t_ref, {"units": "s", "long_name": "wall time of the reference law at every "
+                                                                     "bond (nodes, interpolation, checks)"}),
+            "reference_interpolation_error": ((), interp_err, {**ONE, "long_name": "largest |C_interpolated/C_direct "
+                                                                               "- 1| of the reference law at the "
+                                                                               "checked bonds"}),
+            "reference_checked": ("checked", checked, {**ONE, "long_name": "bonds where the reference law was "
+                                                                          "also solved directly"}),
         },
         coords={"law": ("law", list(CEMENT_LAWS), {**ONE, "long_name": "contact law"}),
                 "particle": packing.particle, "xyz": packing.xyz},

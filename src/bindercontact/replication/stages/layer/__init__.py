@@ -13,6 +13,7 @@ from bindercontact.replication.stages.layer.normal import draw_points, judge_lay
 from bindercontact.replication.stages.layer.table import (
                                                           judge_layer_table_claims,
                                                           layer_table_chunk_dataset,
+                                                          layer_table_slice_dataset,
                                                           layer_table_validation_dataset,
                                                           write_layer_table,
 )
@@ -22,5 +23,5 @@ from bindercontact.replication.stages.layer.tangential import (
 )
 
 __all__ = ["draw_points", "judge_layer_claims", "judge_layer_table_claims", "judge_layer_tangential_claims",
-           "layer_table_chunk_dataset", "layer_table_validation_dataset", "layer_tangential_validation_dataset",
-           "layer_validation_dataset", "write_layer_table"]
+           "layer_table_chunk_dataset", "layer_table_slice_dataset", "layer_table_validation_dataset",
+           "layer_tangential_validation_dataset", "layer_validation_dataset", "write_layer_table"]

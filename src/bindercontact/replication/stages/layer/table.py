@@ -5,9 +5,11 @@ r"""The layer model at closed-form cost (:mod:`bindercontact.fastlaw.layer_inter
   (the node grid flattened in C order, split into ``n_chunks`` consecutive chunks).
 * :func:`write_layer_table`: joins the chunks, takes the Chebyshev coefficients, sets
   the table's bound from seeded calibration points and writes the table file.
+* :func:`layer_table_slice_dataset`: q and the layer bound at a seeded sample of the
+  table's nodes (the slice of the rebuild that the default build recomputes).
 * :func:`layer_table_validation_dataset`: the package tables against the layer model at
   held-out random points of the box (a seed not used to build them), and against the
-  rebuild.
+  rebuilt slice of nodes.
 * :func:`judge_layer_table_claims`: the verdicts.
 
 The box is :data:`bindercontact.fastlaw.envelope.BOX` (ratio E1/M2 normal, G1/G2 tangential);
@@ -86,6 +88,34 @@ def layer_table_chunk_dataset(problem, counts, chunk, n_chunks) -> xr.Dataset:
                "counts": [int(n) for n in counts], "chunk": int(chunk), "n_chunks": int(n_chunks)})
 
 
+def slice_nodes(counts, n_nodes: int, seed: int) -> np.ndarray:
+    """``n_nodes`` distinct flat node indices (C order) of the grid ``counts``, seeded, ascending."""
+    total = int(np.prod(counts))
+    if not 1 <= int(n_nodes) <= total:
+        raise ValueError(f"n_nodes={n_nodes!r} is not allowed (allowed: 1 <= n_nodes <= {total}, the nodes "
+                         f"of the grid {tuple(int(n) for n in counts)})")
+    return np.sort(np.random.default_rng(int(seed)).choice(total, int(n_nodes), replace=False))
+
+
+def nodes_at(problem: str, counts, node) -> list[np.ndarray]:
+    """Table coordinates of the flat node indices ``node`` (any order) of the grid ``counts``."""
+    return [np.concatenate(c) for c in zip(*(node_coordinates(problem, counts, i, i + 1) for i in node))]
+
+
+def layer_table_slice_dataset(problem, counts, n_nodes, seed) -> xr.Dataset:
+    """q and the layer bound at ``n_nodes`` seeded nodes (:func:`slice_nodes`) of the node grid ``counts``."""
+    t0 = time.perf_counter()
+    node = slice_nodes(counts, n_nodes, seed)
+    q, b = layer_values(problem, nodes_at(problem, counts, node))
+    return xr.Dataset(
+        {"q": ("node", q, {**_ONE, "long_name": "ln(C_layer/C_reduced) at the node"}),
+         "layer_bound": ("node", b, {**_ONE, "long_name": "layer model's bound 2 est + 1e-4 at the node"}),
+         "seconds": ((), time.perf_counter() - t0, {"units": "s", "long_name": "wall time of the slice"})},
+        coords={"node": ("node", node, {**_ONE, "long_name": "flat node index (C order)"})},
+        attrs={"title": f"A seeded slice of the layer table nodes of the {problem} problem", "problem": problem,
+               "counts": [int(n) for n in counts], "seed": int(seed), "n_nodes": int(n_nodes)})
+
+
 def _law(problem: str, h0, nu2, ratio, d, nu1):
     """(C, bound) of the package's tabulated law at a = 1, G2 = 1 (E1 = ratio M2 normal, G1 = ratio)."""
     if problem == "normal":
@@ -137,20 +167,28 @@ def node_grids(chunks) -> tuple[tuple, np.ndarray, np.ndarray]:
     return counts, q, np.concatenate([c.layer_bound.values for c in chunks]).reshape(counts)
 
 
-def _package_difference(table: Table, chunks) -> tuple[float, float]:
-    """Largest |difference| of the package table's Chebyshev coefficients and of its layer
-    bound nodes from the rebuild's (inf, inf if its node grid is not the package's)."""
-    counts, q, b = node_grids(chunks)
+def slice_of(slices, problem: str) -> xr.Dataset:
+    """The slice of ``problem`` among ``slices`` (:func:`layer_table_slice_dataset`)."""
+    return next(c for c in slices if c.attrs["problem"] == problem)
+
+
+def _package_difference(problem: str, table: Table, rebuilt: xr.Dataset) -> tuple[float, float]:
+    """Largest |difference| of the package table's q and of its layer bound nodes from the
+    rebuilt slice's, at the slice's nodes (inf, inf if its node grid is not the package's)."""
+    counts = tuple(int(n) for n in rebuilt.attrs["counts"])
     if counts != table.counts:
         return np.inf, np.inf
-    b = b[(slice(None, None, -1),) * len(counts)]
-    return (float(np.max(np.abs(table.coef - chebyshev.coefficients(q)))),
-            float(np.max(np.abs(table.layer_nodes - b))))
+    node = rebuilt.node.values
+    ascending = tuple(n - 1 - i for n, i in zip(counts, np.unravel_index(node, counts)))  # the bound's order
+    return (float(np.max(np.abs(table.q(nodes_at(problem, counts, node)) - rebuilt.q.values))),
+            float(np.max(np.abs(table.layer_nodes[ascending] - rebuilt.layer_bound.values))))
 
 
-def layer_table_validation_dataset(*chunks: xr.Dataset, n_points, seed, timed_contacts, timed_repeats) -> xr.Dataset:
+def layer_table_validation_dataset(*slices: xr.Dataset, n_points, seed, timed_contacts, timed_repeats) -> xr.Dataset:
     """The package tables against the layer model at ``n_points`` random points per problem
-    (``seed``), and against the rebuild (``chunks``: the node chunks of both problems).
+    (``seed``), and against the rebuilt ``slices`` of nodes (:func:`layer_table_slice_dataset`,
+    one per problem): Chebyshev interpolation is exact at its nodes, so the package table
+    evaluated there must give the rebuilt q, and its layer bound nodes the rebuilt bound.
 
     Cost, in the same run: the layer model (with its estimate, as the chooser calls it)
     timed once over the held-out points; the tabulated law as the median of
@@ -160,7 +198,8 @@ def layer_table_validation_dataset(*chunks: xr.Dataset, n_points, seed, timed_co
     out = {}
     for problem in ("normal", "tangential"):
         packaged = layer_interpolated.load_table(problem)
-        diff_coef, diff_bound = _package_difference(packaged, [c for c in chunks if c.attrs["problem"] == problem])
+        rebuilt = slice_of(slices, problem)
+        diff_q, diff_bound = _package_difference(problem, packaged, rebuilt)
         coords = random_coordinates(problem, n_points, seed)
         h0, nu2, ratio, d, nu1 = physical(problem, coords)
         t0 = time.perf_counter()
@@ -184,10 +223,11 @@ def layer_table_validation_dataset(*chunks: xr.Dataset, n_points, seed, timed_co
             f"{problem}_layer_seconds": ((), seconds, {"units": "s", "long_name": "layer model's time a point"}),
             f"{problem}_table_seconds": ((), table_seconds, {"units": "s", "long_name": "tabulated law's time a point "
                                                              f"(median of {int(timed_repeats)} calls at once)"}),
-            f"{problem}_package_difference": ((), diff_coef, {**_ONE, "long_name": "max |coefficient difference| "
-                                                                          "of the package table from the rebuild"}),
+            f"{problem}_package_difference": ((), diff_q, {**_ONE, "long_name": "max |q difference| of the package "
+                                                                       "table from the rebuilt slice of nodes"}),
             f"{problem}_package_bound_difference": ((), diff_bound, {**_ONE, "long_name": "max |layer bound node "
-                                                                                "difference| from the rebuild"}),
+                                                                                "difference| from the rebuilt slice"}),
+            f"{problem}_slice_nodes": ((), int(rebuilt.node.size), {**_ONE, "long_name": "nodes in the rebuilt slice"}),
             **{f"{problem}_{k}": (dim, np.asarray(v, float), {**_ONE, "long_name": k})
                for k, v in zip(("h0", "nu2", "ratio", "d", "nu1"), (h0, nu2, ratio, d, nu1))},
         }
@@ -204,20 +244,22 @@ def judge_layer_table_claims(ds: xr.Dataset, path) -> list[dict]:
         use_l = ds[f"{problem}_layer_bound"].values / ds[f"{problem}_layer_bound_tabulated"].values
         diff = float(ds[f"{problem}_package_difference"])
         diff_b = float(ds[f"{problem}_package_bound_difference"])
-        ok = bool(np.all(err <= e1) and np.all(use_l <= 1.0) and diff <= reproducibility.LAYER_TABLE_COEFFICIENT
+        n_slice = int(ds[f"{problem}_slice_nodes"])
+        ok = bool(np.all(err <= e1) and np.all(use_l <= 1.0) and diff <= reproducibility.LAYER_TABLE_Q
                   and diff_b <= reproducibility.LAYER_TABLE_BOUND)
         records.append(claims.judge(
             f"layer-table-{problem}",
             {"held-out points": int(err.size), "max |C_table/C_layer - 1|": float(err.max()), "table bound": e1,
              "max layer bound/tabulated": float(use_l.max()), "max stated bound": float(ds[f"{problem}_bound"].max()),
-             "package vs rebuild": diff, "package vs rebuild, layer bound": diff_b},
+             "rebuilt nodes": n_slice, "package vs rebuilt nodes, q": diff,
+             "package vs rebuilt nodes, layer bound": diff_b},
             claims.holds(ok), path,
             f"{problem}: at {err.size} held-out points |C_table/C_layer - 1| <= {err.max():.1e} "
             f"({np.sum(err > e1)} above the table's bound {e1:.0e}); the layer bound at most {use_l.max():.0%} of "
             f"its tabulated value; stated bound against elasticity at most "
             f"{float(ds[f'{problem}_bound'].max()):.2%}; "
-            + (f"package coefficients equal to the rebuild to {diff:.1e} (tolerance "
-               f"{reproducibility.LAYER_TABLE_COEFFICIENT:.0e}), its layer bound nodes to {diff_b:.1e} (tolerance "
+            + (f"at {n_slice} nodes rebuilt from the layer model the package table gives q to {diff:.1e} (tolerance "
+               f"{reproducibility.LAYER_TABLE_Q:.0e}) and its layer bound to {diff_b:.1e} (tolerance "
                f"{reproducibility.LAYER_TABLE_BOUND:.0e}): the spread over BLAS kernels times "
                f"{reproducibility.SAFETY:g}." if np.isfinite(diff) else
                "the package's node grid is not the rebuild's (config counts differ).")))
