@@ -25,8 +25,12 @@ from bindercontact.replication.stages.dem import CEMENT_REFERENCE as DEM_CEMENT_
 from bindercontact.replication.stages.dem import REFERENCE as DEM_REFERENCE
 from bindercontact.replication.stages.dem import YADE_SCENE
 
+# The YADE chain (packing, bridges, loading) is the build's longest path: its jobs go first.
+DEM_PRIORITY = 10
+
 
 rule dem_packing:
+    priority: DEM_PRIORITY
     input:
         package_file(*YADE_SCENE),
     output:
@@ -45,6 +49,7 @@ rule dem_packing:
 
 
 rule dem_bridges:
+    priority: DEM_PRIORITY
     input:
         rules.dem_packing.output.nc,
     output:
@@ -89,6 +94,7 @@ rule dem_stiffness:
 
 
 rule dem_loading:
+    priority: DEM_PRIORITY
     input:
         rules.dem_bridges.output.nc,
         package_file(*YADE_SCENE),
@@ -130,6 +136,7 @@ rule dem_moduli:
 # The cemented-sand scene: the same packing with its grains touching, cement at each
 # contact, solved and loaded as the first scene (dem.loading's settings).
 rule dem_cement_bridges:
+    priority: DEM_PRIORITY
     input:
         rules.dem_packing.output.nc,
     output:
@@ -166,6 +173,7 @@ rule dem_cement_stiffness:
 
 
 rule dem_cement_loading:
+    priority: DEM_PRIORITY
     input:
         rules.dem_cement_bridges.output.nc,
         package_file(*YADE_SCENE),
