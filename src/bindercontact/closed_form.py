@@ -295,3 +295,64 @@ def _combine(C1, C2, d, estimate, H_source, upper_factor):
     if estimate == "lower":
         return b2(d) * C1 + C2
     return C1 if estimate == "binder" else C2
+
+
+# ---------------------------------------------------------------- twisting ----
+#: Below this d the shape factor of the twisted layer is summed as its series (the closed
+#: form's d - ln(1 + d) loses digits as d^2/2 falls under d: 2e-16/d relative).
+_TWIST_SERIES_BELOW = 0.05
+
+
+def twisting_shape_factor(d) -> np.ndarray:
+    """Y(d) = 2 (d - ln(1 + d))/d^2 = 2 ∫_0^1 s/(1 + d s) ds, with Y(0) = 1; dimensionless.
+
+    The polar integral ∫_0^a r^3/h(r) dr of the layer of eq. (1) over its value h0 = h for
+    d = 0 (the twisting analogue of X(d) of eq. 19). For d < 0.05 the series
+    2 sum_{k>=2} (-d)^(k-2)/k = 1 - 2d/3 + d^2/2 - 2d^3/5 + ... is summed (14 terms: the
+    first omitted is below 1e-18), which avoids the cancellation of d - ln(1 + d).
+    """
+    d = shape_parameter(d)
+    series = 2.0 * sum((-d) ** (k - 2) / k for k in range(2, 16))
+    safe = np.where(d < _TWIST_SERIES_BELOW, 1.0, d)
+    closed = 2.0 * (safe - np.log1p(safe)) / safe**2
+    return np.where(d < _TWIST_SERIES_BELOW, series, closed)
+
+
+def binder_compliance_twisting(G2, h0, d, a) -> np.ndarray:
+    """C1t = 2 h0/(pi G2 a^4 Y(d)): rigid particles twisted by phi against the mid-plane.
+
+    The layer in pure shear under a rigid twist, u_theta = phi r z/h(r), tau_thetaz =
+    G2 phi r/h(r), carries T = phi ∫_0^a G2 r^2/h(r) 2 pi r dr = phi pi G2 a^4/(h0 d^2)
+    (d - ln(1 + d)) (= phi pi G2 a^4/(2 h0) at d = 0; see :func:`twisting_shape_factor`).
+    Exact for d = 0 (the field is then elastic equilibrium with a free edge); for d > 0
+    it neglects tau_rtheta. Units: rad/(N m) for Pa and m.
+    """
+    G2, h0, a = positive("G2", G2), positive("h0", h0), positive("a", a)
+    return 2.0 * h0 / (np.pi * G2 * a**4 * twisting_shape_factor(d))
+
+
+def particle_compliance_twisting(G1, a) -> np.ndarray:
+    """C2t = 3/(16 G1 a^3): a rigid disc of radius a bonded to the half-space, twisted
+    (Reissner–Sagoci, T = 16 G1 a^3 phi/3); G1 the particle's shear modulus. Units: rad/(N m)."""
+    G1, a = positive("G1", G1), positive("a", a)
+    return 3.0 / (16.0 * G1 * a**3)
+
+
+def twisting_compliance(G1, G2, *, h0, d, a) -> np.ndarray:
+    """Twisting compliance C_t = phi/T = C1t + C2t in closed form (binder and particle in series).
+
+    phi: rotation about the joint's axis of one particle's far field (its centroid, for a
+    large particle) relative to the mid-plane, per torque T about that axis; the
+    centre-to-centre torsional spring is 1/(2 C_t). C1t = 2 h0/(pi G2 a^4 Y(d))
+    (:func:`binder_compliance_twisting`, rigid particles), C2t = 3/(16 G1 a^3)
+    (:func:`particle_compliance_twisting`, rigid binder), the paper's "best" combination
+    (42, 43) for the twist. Torsion of isotropic bodies involves the shear moduli only:
+    G1, G2 of particle and binder; h0, d, a as eq. (1). Units: rad/(N m) for Pa and m
+    (1/(modulus length^3) in general).
+    """
+    G1, G2, h0, a = positive("G1", G1), positive("G2", G2), positive("h0", h0), positive("a", a)
+    d = shape_parameter(d)
+    broadcast(G1=G1, G2=G2, h0=h0, d=d, a=a)
+    with np.errstate(all="ignore"):  # over- and underflow are reported by representable_result
+        C = binder_compliance_twisting(G2, h0, d, a) + particle_compliance_twisting(G1, a)
+    return representable_result(C, ("G1", "G2", "h0", "d", "a"), (G1, G2, h0, d, a))

@@ -7,11 +7,13 @@ solve: the chooser runs it only with ``allow_fem=True``.
 
 The family's face: :func:`normal_compliance`, :func:`normal_compliance_with_error`
 (:mod:`.normal`), :func:`tangential_compliance`, :func:`tangential_compliance_with_error`
-(:mod:`.tangential`); the mesh and its supported range in :mod:`.mesh`.
+(:mod:`.tangential`), :func:`twisting_compliance`, :func:`twisting_compliance_with_error`
+(:mod:`.torsion`); the mesh and its supported range in :mod:`.mesh`.
 """
 
 from bindercontact.fem.normal import normal_compliance, normal_compliance_with_error
 from bindercontact.fem.tangential import tangential_compliance, tangential_compliance_with_error
+from bindercontact.fem.torsion import twisting_compliance, twisting_compliance_with_error
 
 __all__ = ["normal_compliance", "normal_compliance_with_error", "tangential_compliance",
-           "tangential_compliance_with_error"]
+           "tangential_compliance_with_error", "twisting_compliance", "twisting_compliance_with_error"]
