@@ -410,6 +410,22 @@ dvorkin:
     low_stiffness_ratio: [1.0e-5, 1.0e-4, 1.0e-3]
     high_stiffness_ratio: [1.0e+2, 1.0e+4, 1.0e+6]
     axis_lambdas: [1.0, 10.0, 100.0, 1000.0, 10000.0]
+rotation:
+  twisting:
+    # The joint twisted about its axis (stiffness_ratio: G1/G2; a = G2 = 1): the torsion FEM
+    # (bindercontact.fem.torsion, mesh grading and truncation radius L/a) against the closed
+    # form C1t + C2t on the box h0_over_a x d x stiffness_ratio (axes ascending); the FEM's
+    # limits at a stiff binder (Reissner-Sagoci) and with a rigid particle (the flat layer,
+    # d = 0, is solved beside the curved one's d at each h0/a); its convergence at one joint
+    # over mesh gradings (ascending). About 0.5 s per joint with its two-mesh estimate.
+    h0_over_a: [0.01, 0.05, 0.25]
+    d: [0.0, 0.5, 0.9]
+    stiffness_ratio: [0.01, 0.1, 1.0, 10.0, 100.0]
+    grading: 0.18
+    L: 1000.0
+    stiff_binder: {h0_over_a: 0.1, d: 0.0, stiffness_ratio: 1.0e-6}
+    rigid_particle: {h0_over_a: [0.01, 0.02], d: 0.9}
+    convergence: {h0_over_a: 0.1, d: 0.5, stiffness_ratio: 1.0, gradings: [0.18, 0.25, 0.35]}
 dem:
   packing:
     # The DEM scene (stage dem): a seeded periodic packing (YADE), SI units. 2000 spheres

@@ -78,7 +78,8 @@ def _solver_uses(fn, seen=None) -> list[str]:
 
 def test_every_stage_has_judges():
     assert {fn.__module__.split(".")[3] for fn in JUDGES} == {
-        "kernel", "hfunc", "bounds", "normal", "tangential", "adequacy", "layer", "law", "fastlaw", "dvorkin", "dem"}
+        "kernel", "hfunc", "bounds", "normal", "tangential", "adequacy", "layer", "law", "fastlaw", "dvorkin",
+        "rotation", "dem"}
 
 
 @pytest.mark.parametrize("judge", JUDGES, ids=lambda f: f"{f.__module__}.{f.__name__}")

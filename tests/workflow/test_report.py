@@ -7,7 +7,7 @@ import pytest
 from bindercontact.replication import claims, report
 
 STAGES = {"kernel": "k", "hfunc": "h", "bounds": "b", "normal": "n", "tangential": "t", "compare": "c",
-          "adequacy": "a", "layer": "l", "law": "w", "fastlaw": "f", "dvorkin": "d", "dem": "m"}
+          "adequacy": "a", "layer": "l", "law": "w", "fastlaw": "f", "dvorkin": "d", "rotation": "r", "dem": "m"}
 
 
 @pytest.fixture(scope="module")

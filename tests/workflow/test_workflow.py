@@ -46,6 +46,8 @@ STAGE_OUTPUTS = {
                 "results/claims/claims_dvorkin.json", "results/claims/claims_dvorkin_touching.json",
                 "results/claims/claims_dvorkin_verification.json", "results/figures/fig_dvorkin_error.png",
                 "results/figures/fig_dvorkin_touching.png", "results/figures/fig_dvorkin_verification.png"],
+    "rotation": ["results/rotation/twisting.nc", "results/claims/claims_rotation.json",
+                 "results/figures/fig_rotation_twisting.png", "results/benchmarks/rotation_twisting.tsv"],
     "dem": ["results/dem/stiffness.nc", "results/dem/loading.nc", "results/dem/moduli.nc",
             "results/claims/claims_dem.json", "results/figures/fig_dem.png", "results/dem/cement/bridges.nc",
             "results/dem/cement/stiffness.nc", "results/dem/cement/loading.nc", "results/dem/cement/moduli.nc",

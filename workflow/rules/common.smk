@@ -27,6 +27,7 @@ STAGES = {
     "law": "the contact law that chooses its model: envelopes and model choice",
     "fastlaw": "fast contact laws: the interpolated law and the corrected closed form",
     "dvorkin": "touching grains and Dvorkin's contact-cement law",
+    "rotation": "the joint's twisting: the torsion FEM and the closed-form twisting law",
     "dem": "the laws in a DEM packing (YADE)",
 }
 

@@ -188,6 +188,13 @@ dvorkin:
     low_stiffness_ratio: [0.0001, 0.001]
     high_stiffness_ratio: [10000.0, 1000000.0]
     axis_lambdas: [10.0, 100.0, 1000.0]
+rotation:
+  twisting:
+    h0_over_a: [0.01, 0.25]
+    d: [0.0, 0.9]
+    stiffness_ratio: [0.01, 100.0]
+    grading: 0.35
+    convergence: {gradings: [0.25, 0.35, 0.5]}
 dem:
   packing: {n: 80, max_steps: 50000}
   bridges: {gap_threshold: 0.3, binder_volume: 0.0005, repeats: 2, reference: {counts: {h0_over_a: 4, d: 3}, n_check: 4}}

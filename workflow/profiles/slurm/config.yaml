@@ -55,6 +55,7 @@ set-resources:
   fastlaw_corrected: {runtime: 10, mem_mb: 2000}
   fastlaw_validation: {runtime: 15, mem_mb: 4000}
   fastlaw_cost: {runtime: 15, mem_mb: 2000}
+  rotation_twisting: {runtime: 10, mem_mb: 1000}
   dem_packing: {runtime: 10, mem_mb: 1000}
   dem_bridges: {runtime: 20, mem_mb: 1000}
   dem_loading: {runtime: 20, mem_mb: 1000}

@@ -98,6 +98,17 @@ findings:
       closed forms' binder term falls like 1/ln(1 + d) and misses the binder share of touching grains.
     claims: [dvorkin-Sn-accuracy, dvorkin-St-accuracy, dvorkin-rigid-bond-bound, dvorkin-conversion,
              touching-binder-term-vanishes, spheres-convergence]
+  - title: "The twist: the torsion FEM meets its exact limits; binder and particle in series miss 5 %"
+    text: >
+      The paper gives no twisting law. A torsion FEM of the joint meets Reissner-Sagoci's
+      bonded disc under a stiff binder and the twisted layer on a rigid particle (a flat
+      layer exactly, a curved one with the closed form's error falling as (h0/a)^2), and
+      converges from below. Against it, the twisting law built as the paper builds (42)
+      and (43), binder and particle in series, is not within 5 % over the box of thin
+      binders: it leaves out their interaction, which matters most where the two take
+      comparable shares of the compliance, and more for thick, curved layers.
+    claims: [twist-fem-reissner-sagoci, twist-fem-thin-layer, twist-fem-convergence, twist-closed-form-5pct,
+             twist-closed-form-1pct]
   - title: "In a DEM packing the choice of law shows in the effective modulus"
     text: >
       A bonded periodic packing made in YADE, its stiffness from the exact static
@@ -209,3 +220,8 @@ headlines:
   dem-cement-effective-medium: {headline: "G_dry/G_DEM - 1", percent: true}
   dem-exact-yade: {headline: "max |D_exact/D_YADE - 1| (diagonal)", percent: true}
   dem-cement-exact-yade: {headline: "max |D_exact/D_YADE - 1| (diagonal)", percent: true}
+  twist-fem-reissner-sagoci: {headline: "FEM/limit - 1"}
+  twist-fem-thin-layer: {headline: "observed order"}
+  twist-fem-convergence: {headline: "ratio of successive changes"}
+  twist-closed-form-1pct: {headline: "max |error|", percent: true}
+  twist-closed-form-5pct: {headline: "max |error|", percent: true}
