@@ -18,7 +18,7 @@
   paper_value: "not in the paper"
   method: "torsion FEM with G1 = inf (the binder alone) at the h0/a of rotation.twisting.rigid_particle, at d = 0 and at its d > 0; the observed order ln(e2/e1)/ln(h2/h1) of e = C1t/FEM - 1 between successive h0/a"
   tolerance: "reproduced if |FEM/C1t - 1| <= 1e-10 at d = 0 and every observed order at d > 0 lies in [1.8, 2.2]"
-  criteria: {flat_max_dev: 1.0e-10, order_range: [1.8, 2.2]}
+  criteria: {flat_max_dev: 1.0e-10, min_order: 1.8, max_order: 2.2}
   explanation: "At d = 0 the layer's simple shear u = phi r z/h0 has tau_rtheta = 0, so its free edge is traction-free: it is the exact field, and quadratic elements contain it. For d > 0, C1t neglects tau_rtheta = G2 (du/dr - u/r), which the layer's slope d h/dr = 2 d h0 r/a^2 brings in; its share of the energy is of order (h0/a)^2."
 - id: twist-fem-convergence
   stage: rotation

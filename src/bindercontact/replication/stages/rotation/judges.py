@@ -60,7 +60,7 @@ def _judge_thin_layer(ds: xr.Dataset, evidence) -> dict:
     curved = ds.C_rigid_closed_form.sel(d_rigid=curved_d) / ds.C_rigid_fem.sel(d_rigid=curved_d) - 1.0
     h = ds.h0_rigid.values
     orders = observed_orders(h, curved.values)
-    lo, hi = claims.criterion(cid, "order_range")
+    lo, hi = claims.criterion(cid, "min_order"), claims.criterion(cid, "max_order")
     max_dev = claims.criterion(cid, "flat_max_dev")
     ok = flat_dev <= max_dev and all(lo <= p <= hi for p in orders.values())
     errors = {f"h0/a={x:g}": float(e) for x, e in zip(h, curved.values)}
