@@ -95,7 +95,8 @@ def test_compare_claims_takes_timing_claims_by_structure(tmp_path):
 
 def _one_variable(path, values, **attrs):
     import xarray as xr
-    ds = xr.Dataset({"x": ("i", np.asarray(values, float), {"long_name": "x", **attrs})}, attrs={"title": "t"})
+    values = values if isinstance(values, np.ndarray) else np.asarray(values, float)  # arrays keep their dtype
+    ds = xr.Dataset({"x": ("i", values, {"long_name": "x", **attrs})}, attrs={"title": "t"})
     path.parent.mkdir(parents=True, exist_ok=True)
     return io.write_dataset(ds, path, config={})
 
@@ -112,6 +113,10 @@ def _one_variable(path, values, **attrs):
     ("results/dem", {"units": "Pa"}, [1e9, 2e9], [1e9 * (1 + 1e-3), 2e9], False),
     # a slope fitted to rounding-level errors states its own spread
     ("results/tangential", {"units": "1", "reproducible_atol": 2e-4}, [2.0], [2.0 + 5e-5], True),
+    # a count that moves by its stated spread: YADE's steps by two stopping checks of 100
+    ("results/dem", {"units": "1", "reproducible_atol": 200.0}, np.array([3401]), np.array([3501]), True),
+    ("results/dem", {"units": "1", "reproducible_atol": 200.0}, np.array([3401]), np.array([3701]), False),
+    ("results/dem", {"units": "1"}, np.array([3401]), np.array([3402]), False),  # other counts: exactly
 ])
 def test_archive_compares_within_the_builds_spread_across_machines(tmp_path, folder, attrs, old, new, same):
     a = _one_variable(tmp_path / "a" / folder / "v.nc", old, **attrs)

@@ -157,6 +157,14 @@ def is_timing(var) -> bool:
     return var.attrs.get("units") == "s" or bool(var.attrs.get("timing_derived", 0))
 
 
+def _comparable(a, b) -> tuple[np.ndarray, np.ndarray]:
+    """The values of two variables to compare: as floats where the variable states a
+    ``reproducible_atol`` (a count such as a run's steps, which may move by it), else as stored."""
+    if "reproducible_atol" in a.attrs:
+        return np.asarray(a.values, dtype=float), np.asarray(b.values, dtype=float)
+    return a.values, b.values
+
+
 def compare_netcdf(old: Path, new: Path, rtol: float) -> list[str]:
     """Differences between two NetCDF files: variables, shapes, values (:func:`tolerance`
     of the file's stage, with ``rtol`` at least; a variable's ``reproducible_atol`` raises atol)."""
@@ -171,7 +179,7 @@ def compare_netcdf(old: Path, new: Path, rtol: float) -> list[str]:
             diffs.append(f"{new.name}:{name}: dims {a[name].dims} != {b[name].dims}")
         elif is_timing(a[name]):
             continue  # wall times: compared by structure only
-        elif not _compare_numbers(a[name].values, b[name].values,
+        elif not _compare_numbers(*_comparable(a[name], b[name]),
                                   tol._replace(atol=max(tol.atol, float(a[name].attrs.get("reproducible_atol", 0)))),
                                   dimensionless=a[name].attrs.get("units") == "1"):
             diffs.append(f"{new.name}:{name}: values differ beyond rtol={tol.rtol:g}, atol={tol.atol:g}")

@@ -44,7 +44,9 @@ the tiny test config, native against ``OPENBLAS_CORETYPE=Prescott`` (no verdict 
 * the DEM stage (YADE relaxes each packing until its unbalanced force falls below a
   threshold, so a rounding difference in a spring moves where it stops): the stiffness
   matrix 2.0e-5 relative, the moduli 9.8e-7, the unbalanced-force ratio 1.3e-5
-  absolute, the bridges' layer-model estimate 3.1e-9 absolute;
+  absolute, the bridges' layer-model estimate 3.1e-9 absolute; a run's step count by one
+  of YADE's stopping checks (100 steps of 3 400, the tiny scene's z loading, with the
+  springs 8e-10 apart): the step counts carry ``reproducible_atol`` of two checks;
 * claims' measured numbers outside the DEM stage: ratios of two numbers that both carry
   rounding (error/bound) up to 3.9e-9 absolute; ``fastlaw-interpolated-bound``, the
   interpolated law's error (itself at rounding, 1e-15) over its bound, 2.8e-2: its

@@ -31,6 +31,11 @@ from bindercontact.replication.stages.dem.yade_run import run_scene
 
 ONE = {"units": "1"}
 VOIGT_NAMES = ["".join("xyz"[k] for k in pair) for pair in VOIGT]
+#: How many of YADE's stopping checks (one every ``check_interval`` steps) a run's end may
+#: move by on another machine: it stops at the first check below the unbalanced-force
+#: threshold, and the springs' rounding (8e-10 relative under OPENBLAS_CORETYPE=Prescott)
+#: moved that check by one (100 steps, the tiny scene's z loading); two are allowed.
+STOP_CHECKS_SPREAD = 2
 
 
 def load_job(bridges: xr.Dataset, law, strain, ramp_steps, check_interval, unbalanced, max_steps, damping,
@@ -131,7 +136,9 @@ def loading_dataset(bridges: xr.Dataset, law, strain, ramp_steps, check_interval
             "nu": ((), nu[off].mean(), {**ONE, "long_name": "effective Poisson ratio (mean of nu_kl, k != l)"}),
             "nu_spread": ((), np.ptp(nu[off]), {**ONE, "long_name": "spread of nu_kl over the axes"}),
             "D": (("axis_k", "axis"), D, {"units": "Pa", "long_name": "normal stiffness block sigma_kk/eps_l"}),
-            "steps": (axis["dims"], np.array(out["steps"]), {**ONE, "long_name": "DEM steps of the run"}),
+            "steps": (axis["dims"], np.array(out["steps"]),
+                      {**ONE, "long_name": "DEM steps of the run",
+                       "reproducible_atol": float(STOP_CHECKS_SPREAD * check_interval)}),
             "run_seconds": (axis["dims"], np.array(out["seconds"]), {"units": "s",
                                                                      "long_name": "YADE run time (steps only)"}),
             "unbalanced": (axis["dims"], np.array(out["unbalanced"]), {**ONE, "long_name": "final unbalanced force"}),
@@ -208,7 +215,9 @@ def law_moduli(bridges: xr.Dataset, stiffness: xr.Dataset, loading: xr.Dataset) 
                                                                       "(reference law)"}),
             "yade_seconds_per_bond_step": ((), yade_run / (yade_steps * n_bridges),
                                            {"units": "s", "long_name": "YADE run time per bond and step"}),
-            "yade_steps": ((), yade_steps, {**ONE, "long_name": "DEM steps of the three loadings"}),
+            "yade_steps": ((), yade_steps, {**ONE, "long_name": "DEM steps of the three loadings",
+                                            "reproducible_atol": float(loading.steps.attrs["reproducible_atol"]
+                                                                       * loading.sizes["axis"])}),
             "yade_max_unbalanced": ((), float(loading.unbalanced.max()),
                                     {**ONE, "long_name": "largest final unbalanced force of YADE's loadings"}),
         },
