@@ -216,7 +216,7 @@ def law_moduli(bridges: xr.Dataset, stiffness: xr.Dataset, loading: xr.Dataset) 
             "yade_seconds_per_bond_step": ((), yade_run / (yade_steps * n_bridges),
                                            {"units": "s", "long_name": "YADE run time per bond and step"}),
             "yade_steps": ((), yade_steps, {**ONE, "long_name": "DEM steps of the three loadings",
-                                            "reproducible_atol": float(loading.steps.attrs["reproducible_atol"]
+                                            "reproducible_atol": float(loading.steps.attrs.get("reproducible_atol", 0.0)
                                                                        * loading.sizes["axis"])}),
             "yade_max_unbalanced": ((), float(loading.unbalanced.max()),
                                     {**ONE, "long_name": "largest final unbalanced force of YADE's loadings"}),
