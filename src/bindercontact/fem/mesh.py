@@ -9,7 +9,7 @@ All lengths in units of a.
 
 from __future__ import annotations
 
-from dataclasses import dataclass, fields
+from dataclasses import dataclass, fields, replace
 
 import numpy as np
 
@@ -38,6 +38,19 @@ class Resolution:
         in_range("h_min", self.h_min, 0.0, 1e-2, lo_open=True, hi_open=False)
         in_range("L", self.L, 10.0, 1e6, hi_open=False)
         object.__setattr__(self, "n_layer", integer("n_layer", self.n_layer, 1, 64))
+
+
+def coarser(res: Resolution) -> Resolution:
+    """The resolution of the two-mesh error estimate: grading * sqrt(2) (at most 1), the rest as ``res``."""
+    return replace(res, grading=min(1.0, res.grading * np.sqrt(2.0)))
+
+
+def single_value(name: str, x, arrays_face: str) -> float:
+    """A validated array that must hold a single value (one joint a solve); ``arrays_face``
+    names the function that takes arrays."""
+    if np.size(x) != 1:
+        raise ValueError(f"{name} has shape {np.shape(x)} (allowed: scalars; use {arrays_face}() for arrays)")
+    return float(np.reshape(x, ()))
 
 
 def resolution_from(**resolution) -> Resolution:

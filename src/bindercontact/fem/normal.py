@@ -96,8 +96,10 @@ from bindercontact.fem.mesh import (
     assemble_material_system,
     build_mesh,
     check_supported,
+    coarser,
     require_packages,
     resolution_from,
+    single_value,
 )
 from bindercontact.fem.tangential import tangential_compliance as tangential_compliance
 from bindercontact.fem.tangential import tangential_compliance_with_error as tangential_compliance_with_error
@@ -313,10 +315,7 @@ def _solve(system: MaterialSystem, moduli: dict, nu1: float, res: Resolution, mo
 
 
 def _one(name: str, x: np.ndarray) -> float:
-    """A validated array that must hold a single value (solve one joint at a time)."""
-    if np.size(x) != 1:
-        raise ValueError(f"{name} has shape {np.shape(x)} (allowed: scalars; use normal_compliance() for arrays)")
-    return float(np.reshape(x, ()))
+    return single_value(name, x, "normal_compliance")
 
 
 def solve(E1, nu1, G2, nu2, *, h0, d, a, **resolution) -> FEMSolution:
@@ -399,7 +398,7 @@ def normal_compliance_with_error(E1, nu1, G2, nu2, *, h0, d, a, **resolution):
     dimensionless.
     """
     res = resolution_from(**resolution)
-    coarse = replace(res, grading=min(1.0, res.grading * np.sqrt(2.0)))
+    coarse = coarser(res)
     C = normal_compliance(E1, nu1, G2, nu2, h0=h0, d=d, a=a, **_as_kwargs(res))
     C_coarse = normal_compliance(E1, nu1, G2, nu2, h0=h0, d=d, a=a, **_as_kwargs(coarse))
     return C, np.abs(C - C_coarse) / np.abs(C)
@@ -420,7 +419,7 @@ def punch_compliance_with_error(E1, nu1, a, interface="frictionless", **resoluti
     """(C, error_estimate) for the rigid punch: the relative |C - C_check|/|C| of
     :func:`normal_compliance_with_error`."""
     res = resolution_from(**resolution)
-    coarse = replace(res, grading=min(1.0, res.grading * np.sqrt(2.0)))
+    coarse = coarser(res)
     C = punch_compliance(E1, nu1, a, interface, **_as_kwargs(res))
     return C, np.abs(C - punch_compliance(E1, nu1, a, interface, **_as_kwargs(coarse))) / np.abs(C)
 

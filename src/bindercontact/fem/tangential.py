@@ -105,6 +105,7 @@ from bindercontact.fem.mesh import (
     assemble_material_system,
     build_mesh,
     check_supported,
+    coarser,
     require_packages,
     resolution_from,
 )
@@ -409,6 +410,6 @@ def tangential_compliance_with_error(G1, nu1, G2, nu2, *, h0, d, a, **resolution
     res = resolution_from(**resolution)
     kw = {f.name: getattr(res, f.name) for f in fields(Resolution)}
     C = tangential_compliance(G1, nu1, G2, nu2, h0=h0, d=d, a=a, **kw)
-    kw["grading"] = min(1.0, res.grading * np.sqrt(2.0))
+    kw["grading"] = coarser(res).grading
     C_coarse = tangential_compliance(G1, nu1, G2, nu2, h0=h0, d=d, a=a, **kw)
     return C, np.abs(C - C_coarse) / np.abs(C)

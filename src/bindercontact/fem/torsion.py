@@ -106,8 +106,10 @@ from bindercontact.fem.mesh import (
     Resolution,
     build_mesh,
     check_supported,
+    coarser,
     require_packages,
     resolution_from,
+    single_value,
 )
 
 NAMES = ("G1", "G2", "h0", "d", "a")
@@ -276,10 +278,7 @@ def _twist(system: TorsionSystem, stiffness: float, res: Resolution) -> TorsionF
 
 
 def _one(name: str, x: np.ndarray) -> float:
-    """A validated array that must hold a single value (solve one joint at a time)."""
-    if np.size(x) != 1:
-        raise ValueError(f"{name} has shape {np.shape(x)} (allowed: scalars; use twisting_compliance() for arrays)")
-    return float(np.reshape(x, ()))
+    return single_value(name, x, "twisting_compliance")
 
 
 def _validated(G1, G2, h0, d, a):
@@ -298,10 +297,6 @@ def _solve_at(G1, G2, h0, d, a, res: Resolution) -> TorsionFEMSolution:
     return replace(sol, compliance=float(representable_result(C, NAMES, (G1, G2, h0, d, a))))
 
 
-def _coarse(res: Resolution) -> Resolution:
-    return replace(res, grading=min(1.0, res.grading * np.sqrt(2.0)))
-
-
 def solve(G1, G2, *, h0, d, a, **resolution) -> TorsionFEMSolution:
     """Solve one twisted joint by FEM, with its two-mesh error estimate (module docstring).
 
@@ -316,7 +311,7 @@ def solve(G1, G2, *, h0, d, a, **resolution) -> TorsionFEMSolution:
     args = _validated(G1, G2, h0, d, a)
     res = resolution_from(**resolution)
     sol = _solve_at(*args, res)
-    C_coarse = _solve_at(*args, _coarse(res)).compliance
+    C_coarse = _solve_at(*args, coarser(res)).compliance
     return replace(sol, error_estimate=abs(sol.compliance - C_coarse) / abs(sol.compliance))
 
 
@@ -349,7 +344,7 @@ def twisting_compliance_with_error(G1, G2, *, h0, d, a, **resolution):
     res = resolution_from(**resolution)
     kw = {f.name: getattr(res, f.name) for f in fields(Resolution)}
     C = twisting_compliance(G1, G2, h0=h0, d=d, a=a, **kw)
-    kw["grading"] = _coarse(res).grading
+    kw["grading"] = coarser(res).grading
     C_coarse = twisting_compliance(G1, G2, h0=h0, d=d, a=a, **kw)
     return C, np.abs(C - C_coarse) / np.abs(C)
 
