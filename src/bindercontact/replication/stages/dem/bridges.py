@@ -41,7 +41,7 @@ from bindercontact.layer import normal as layer
 from bindercontact.layer import tangential as layer_tangential
 from bindercontact.moduli import constrained_modulus, shear_modulus
 from bindercontact.replication.stages.dem import LAWS, REFERENCE
-from bindercontact.replication.stages.dem.reference import interpolated_law
+from bindercontact.replication.stages.dem.reference import SceneReference, interpolated_law, record_variables
 from bindercontact.replication.stages.dem.yade_run import run_scene
 from bindercontact.replication.timing import median_seconds
 
@@ -111,10 +111,9 @@ def _law_compliances(law, E1, nu1, G2, nu2, h0, d, a, modes_less=0):
             cf.tangential_compliance(G1, nu1, G2, h0=h0, d=d, a=a, estimate=law))
 
 
-def layer_reference(E1, nu1, G2, nu2, h0, d, a, counts, n_check, seed):
-    """The reference law ``layer`` at every bridge by interpolation (:mod:`.reference`):
-    (C_normal, C_tangential, error_normal, error_tangential, interpolation error, checked
-    bridges, seconds per bridge of the direct solve); compliances in m/N, the rest dimensionless."""
+def layer_reference(E1, nu1, G2, nu2, h0, d, a, counts, n_check, seed) -> SceneReference:
+    """The reference law ``layer`` at every bridge by interpolation (:mod:`.reference`), its
+    estimates |C(n) - C(n - 2)|/C plus twice the interpolation's measured error."""
     def at_modes(modes_less):
         def solve(x, d):  # a = 1 m: C a G2 depends on (h0/a, d) only, so C = C(a = 1)/a
             return _law_compliances("layer", E1, nu1, G2, nu2, np.exp(x), d, 1.0, modes_less=modes_less)
@@ -122,8 +121,8 @@ def layer_reference(E1, nu1, G2, nu2, h0, d, a, counts, n_check, seed):
     full, check = at_modes(0), at_modes(2)
     error = max(full.error, check.error)
     (Cn, Ct), (Cn2, Ct2) = ([C / a for C in r.values] for r in (full, check))
-    return (Cn, Ct, np.abs(Cn - Cn2) / Cn + 2.0 * error, np.abs(Ct - Ct2) / Ct + 2.0 * error, error, full.checked,
-            full.seconds_per_bridge)
+    return SceneReference(Cn, Ct, np.abs(Cn - Cn2) / Cn + 2.0 * error, np.abs(Ct - Ct2) / Ct + 2.0 * error, error,
+                          full.checked, full.seconds_per_bridge)
 
 
 def in_validated_box(E1, nu1, G2, nu2, h0, d, a) -> np.ndarray:
@@ -159,13 +158,12 @@ def bridges_dataset(packing: xr.Dataset, min_gap, gap_threshold, binder_volume, 
     b = geometry.bridge(radius[i], radius[j], g, volume=volume, d_max=d_max)
     a, h0, d, capped = b.a, b.h0, b.d, b.capped
     t0 = time.perf_counter()
-    Cn_ref, Ct_ref, layer_err, layer_err_t, interp_err, checked, ref_cost = layer_reference(
-        E1, nu1, G2, nu2, h0, d, a, **reference)
+    ref = layer_reference(E1, nu1, G2, nu2, h0, d, a, **reference)
     t_ref = time.perf_counter() - t0
     kn, ks, cost = [], [], []
     for law in LAWS:
         if law == REFERENCE:
-            Cn, Ct, seconds = Cn_ref, Ct_ref, ref_cost
+            Cn, Ct, seconds = ref.C_normal, ref.C_tangential, ref.seconds_per_bridge
         else:
             Cn, Ct = _law_compliances(law, E1, nu1, G2, nu2, h0, d, a)
             seconds = median_seconds(lambda law=law: _law_compliances(law, E1, nu1, G2, nu2, h0, d, a),
@@ -190,22 +188,16 @@ def bridges_dataset(packing: xr.Dataset, min_gap, gap_threshold, binder_volume, 
             "capped": (bridge["dims"], capped.astype("i1"), {**ONE, "long_name": "a capped at d = d_max (1 = yes)"}),
             "kn": (("law", "bridge"), np.array(kn), {**k_attrs, "long_name": "normal spring stiffness 1/(2 C_z)"}),
             "ks": (("law", "bridge"), np.array(ks), {**k_attrs, "long_name": "tangential spring stiffness 1/(2 C_x)"}),
-            "layer_error": (bridge["dims"], layer_err,
+            "layer_error": (bridge["dims"], ref.error_normal,
                             {**ONE, "long_name": "error estimate of the layer law's normal compliance"}),
-            "layer_error_tangential": (bridge["dims"], layer_err_t,
+            "layer_error_tangential": (bridge["dims"], ref.error_tangential,
                                        {**ONE, "long_name": "error estimate of the layer law's tangential "
                                                             "compliance"}),
             "in_validated_box": (bridge["dims"], inside.astype("i1"),
                                  {**ONE, "long_name": "bridge inside the layer law's validated box (1 = yes)"}),
             "seconds_per_bridge": ("law", np.array(cost), {"units": "s", "long_name": "wall time per bridge "
                                                            "(median of a vectorised call for all bridges)"}),
-            "reference_seconds": ((), t_ref, {"units": "s", "long_name": "wall time of the reference law at every "
-                                                                     "bridge (nodes, interpolation, checks)"}),
-            "reference_interpolation_error": ((), interp_err, {**ONE, "long_name": "largest |C_interpolated/C_direct "
-                                                                               "- 1| of the reference law at the "
-                                                                               "checked bridges"}),
-            "reference_checked": ("checked", checked, {**ONE, "long_name": "bridges where the reference law was "
-                                                                          "also solved directly"}),
+            **record_variables(ref, t_ref, "bridge"),
         },
         coords={"law": ("law", list(LAWS), {**ONE, "long_name": "contact law"}),
                 "particle": packing.particle, "xyz": packing.xyz},

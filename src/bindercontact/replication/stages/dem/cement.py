@@ -99,7 +99,7 @@ from bindercontact.reduced import spheres
 from bindercontact.replication.stages.dem import CEMENT_LAWS, CEMENT_REFERENCE
 from bindercontact.replication.stages.dem.bridges import pairs_within
 from bindercontact.replication.stages.dem.loading import law_moduli
-from bindercontact.replication.stages.dem.reference import interpolated_law
+from bindercontact.replication.stages.dem.reference import SceneReference, interpolated_law, record_variables
 from bindercontact.replication.timing import median_seconds
 
 ONE = {"units": "1"}
@@ -154,17 +154,16 @@ def grain_compliances(E1, nu1, M2, G2, R, a):
     return tuple(out)
 
 
-def grain_reference(E1, nu1, M2, G2, R, a, counts, n_check, seed):
-    """The ``grain`` law at every bond by interpolation in alpha = a/R (:mod:`.reference`):
-    (C_z, C_x, error_z, error_x, interpolation error, checked bonds, seconds per bond of the
-    direct solve); compliances in m/N, the rest dimensionless. The estimates are the solver's
-    largest over the nodes and checked bonds plus the interpolation's measured error."""
+def grain_reference(E1, nu1, M2, G2, R, a, counts, n_check, seed) -> SceneReference:
+    """The ``grain`` law at every bond by interpolation in alpha = a/R (:mod:`.reference`). The
+    estimates are the solver's largest over the nodes and checked bonds plus the interpolation's
+    measured error."""
     def solve(alpha):  # R = 1 m: C R G2 depends on alpha only, so C = C(R = 1)/R
         return grain_compliances(E1, nu1, M2, G2, np.ones_like(alpha), alpha)
     r = interpolated_law(solve, (a / R,), (counts["alpha"],), n_check, seed, n_compliances=2)
     one = np.ones_like(a)
-    return (r.values[0] / R, r.values[1] / R, (r.estimates[0] + r.error) * one, (r.estimates[1] + r.error) * one,
-            r.error, r.checked, r.seconds_per_bridge)
+    return SceneReference(r.values[0] / R, r.values[1] / R, (r.estimates[0] + r.error) * one,
+                          (r.estimates[1] + r.error) * one, r.error, r.checked, r.seconds_per_bridge)
 
 
 def grain_closed_form_compliances(E1, nu1, M2, G2, R, a):
@@ -207,9 +206,10 @@ def cement_bridges_dataset(packing: xr.Dataset, contact_threshold, cement_volume
     args = (E1, nu1, M2, G2, R, a)
     kn, ks, cost = {}, {}, {}
     t0 = time.perf_counter()
-    Cz, Cx, err_z, err_x, interp_err, checked, cost["grain"] = grain_reference(*args, **reference)
+    ref = grain_reference(*args, **reference)
     t_ref = time.perf_counter() - t0
-    kn["grain"], ks["grain"] = 0.5 / Cz, 0.5 / Cx
+    cost["grain"] = ref.seconds_per_bridge
+    kn["grain"], ks["grain"] = 0.5 / ref.C_normal, 0.5 / ref.C_tangential
     for law in CEMENT_LAWS:
         if law != CEMENT_REFERENCE:
             Cz, Cx = _cheap_law(law)(*args)
@@ -232,18 +232,13 @@ def cement_bridges_dataset(packing: xr.Dataset, contact_threshold, cement_volume
                    {**k_attrs, "long_name": "normal spring stiffness 1/(2 C_z)"}),
             "ks": (("law", bridge), np.array([ks[law] for law in CEMENT_LAWS]),
                    {**k_attrs, "long_name": "tangential spring stiffness 1/(2 C_x)"}),
-            "grain_error": (bridge, err_z, {**ONE, "long_name": "error estimate of the grain law's normal compliance"}),
-            "grain_error_tangential": (bridge, err_x, {**ONE, "long_name": "error estimate of the grain law's "
-                                                                          "tangential compliance"}),
+            "grain_error": (bridge, ref.error_normal,
+                            {**ONE, "long_name": "error estimate of the grain law's normal compliance"}),
+            "grain_error_tangential": (bridge, ref.error_tangential,
+                                       {**ONE, "long_name": "error estimate of the grain law's tangential compliance"}),
             "seconds_per_bridge": ("law", np.array([cost[law] for law in CEMENT_LAWS]),
                                    {"units": "s", "long_name": "wall time per bridge of computing kn and ks"}),
-            "reference_seconds": ((), t_ref, {"units": "s", "long_name": "wall time of the reference law at every "
-                                                                     "bond (nodes, interpolation, checks)"}),
-            "reference_interpolation_error": ((), interp_err, {**ONE, "long_name": "largest |C_interpolated/C_direct "
-                                                                               "- 1| of the reference law at the "
-                                                                               "checked bonds"}),
-            "reference_checked": ("checked", checked, {**ONE, "long_name": "bonds where the reference law was "
-                                                                          "also solved directly"}),
+            **record_variables(ref, t_ref, "bond"),
         },
         coords={"law": ("law", list(CEMENT_LAWS), {**ONE, "long_name": "contact law"}),
                 "particle": packing.particle, "xyz": packing.xyz},

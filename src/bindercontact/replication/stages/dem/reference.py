@@ -92,3 +92,34 @@ def interpolated_law(solve: Callable, coords, counts, n_check: int, seed: int,
     error = max(float(np.max(np.abs(v[checked] / w - 1.0))) for v, w in zip(values, direct[:n]))
     estimates = tuple(max(float(np.max(e)), float(np.max(f))) for e, f in zip(at_nodes[n:], direct[n:]))
     return Interpolated(values, estimates, error, checked, seconds)
+
+
+class SceneReference(NamedTuple):
+    """A scene's reference law at every bridge: the normal and tangential compliances (m/N),
+    their error estimates (dimensionless, the interpolation's error included), the
+    interpolation's measured error, the checked bridges and the direct solve's wall time per
+    bridge (s)."""
+
+    C_normal: np.ndarray
+    C_tangential: np.ndarray
+    error_normal: np.ndarray
+    error_tangential: np.ndarray
+    interpolation_error: float
+    checked: np.ndarray
+    seconds_per_bridge: float
+
+
+def record_variables(reference: SceneReference, seconds: float, item: str) -> dict:
+    """The Dataset variables that record how ``reference`` was obtained: its wall time ``seconds``
+    (nodes, interpolation and checks), its measured interpolation error and which of the
+    scene's ``item`` (bridge or bond) were solved directly."""
+    one = {"units": "1"}
+    return {
+        "reference_seconds": ((), seconds, {"units": "s", "long_name": f"wall time of the reference law at every "
+                                                                       f"{item} (nodes, interpolation, checks)"}),
+        "reference_interpolation_error": ((), reference.interpolation_error,
+                                          {**one, "long_name": f"largest |C_interpolated/C_direct - 1| of the "
+                                                               f"reference law at the checked {item}s"}),
+        "reference_checked": ("checked", reference.checked,
+                              {**one, "long_name": f"{item}s where the reference law was also solved directly"}),
+    }

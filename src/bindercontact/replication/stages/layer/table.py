@@ -60,11 +60,12 @@ def _chunk_range(total: int, chunk: int, n_chunks: int) -> tuple[int, int]:
     return int(edges[chunk]), int(edges[chunk + 1])
 
 
-def node_coordinates(problem: str, counts, start: int, stop: int) -> list[np.ndarray]:
-    """Table coordinates of the flattened nodes ``start:stop`` (Chebyshev points, descending per axis)."""
+def nodes_at(problem: str, counts, node) -> list[np.ndarray]:
+    """Table coordinates of the flat node indices ``node`` (C order) of the grid ``counts``
+    (Chebyshev points, descending per axis)."""
     lo, hi = box(problem)
     axes = [chebyshev.to_interval(chebyshev.points(int(n)), lo[k], hi[k]) for k, n in enumerate(counts)]
-    index = np.unravel_index(np.arange(start, stop), tuple(int(n) for n in counts))
+    index = np.unravel_index(np.asarray(node, dtype=int), tuple(int(n) for n in counts))
     return [axes[k][index[k]] for k in range(len(axes))]
 
 
@@ -74,18 +75,23 @@ def layer_values(problem: str, coords) -> tuple[np.ndarray, np.ndarray]:
     return np.log(C / C_red), envelope.layer_bound(est)
 
 
-def layer_table_chunk_dataset(problem, counts, chunk, n_chunks) -> xr.Dataset:
-    """q and the layer bound at chunk ``chunk`` of ``n_chunks`` of the node grid ``counts``."""
+def _node_dataset(problem, counts, node, title, **attrs) -> xr.Dataset:
+    """q and the layer bound at the flat nodes ``node`` of the grid ``counts``, with the wall time."""
     t0 = time.perf_counter()
-    start, stop = _chunk_range(int(np.prod(counts)), int(chunk), int(n_chunks))
-    q, b = layer_values(problem, node_coordinates(problem, counts, start, stop))
+    q, b = layer_values(problem, nodes_at(problem, counts, node))
     return xr.Dataset(
         {"q": ("node", q, {**_ONE, "long_name": "ln(C_layer/C_reduced) at the node"}),
          "layer_bound": ("node", b, {**_ONE, "long_name": "layer model's bound 2 est + 1e-4 at the node"}),
-         "seconds": ((), time.perf_counter() - t0, {"units": "s", "long_name": "wall time of the chunk"})},
-        coords={"node": ("node", np.arange(start, stop), {**_ONE, "long_name": "flat node index (C order)"})},
-        attrs={"title": f"Layer table nodes of the {problem} problem", "problem": problem,
-               "counts": [int(n) for n in counts], "chunk": int(chunk), "n_chunks": int(n_chunks)})
+         "seconds": ((), time.perf_counter() - t0, {"units": "s", "long_name": "wall time of the node solves"})},
+        coords={"node": ("node", np.asarray(node, dtype=int), {**_ONE, "long_name": "flat node index (C order)"})},
+        attrs={"title": title, "problem": problem, "counts": [int(n) for n in counts], **attrs})
+
+
+def layer_table_chunk_dataset(problem, counts, chunk, n_chunks) -> xr.Dataset:
+    """q and the layer bound at chunk ``chunk`` of ``n_chunks`` of the node grid ``counts``."""
+    start, stop = _chunk_range(int(np.prod(counts)), int(chunk), int(n_chunks))
+    return _node_dataset(problem, counts, np.arange(start, stop), f"Layer table nodes of the {problem} problem",
+                         chunk=int(chunk), n_chunks=int(n_chunks))
 
 
 def slice_nodes(counts, n_nodes: int, seed: int) -> np.ndarray:
@@ -97,23 +103,11 @@ def slice_nodes(counts, n_nodes: int, seed: int) -> np.ndarray:
     return np.sort(np.random.default_rng(int(seed)).choice(total, int(n_nodes), replace=False))
 
 
-def nodes_at(problem: str, counts, node) -> list[np.ndarray]:
-    """Table coordinates of the flat node indices ``node`` (any order) of the grid ``counts``."""
-    return [np.concatenate(c) for c in zip(*(node_coordinates(problem, counts, i, i + 1) for i in node))]
-
-
 def layer_table_slice_dataset(problem, counts, n_nodes, seed) -> xr.Dataset:
     """q and the layer bound at ``n_nodes`` seeded nodes (:func:`slice_nodes`) of the node grid ``counts``."""
-    t0 = time.perf_counter()
-    node = slice_nodes(counts, n_nodes, seed)
-    q, b = layer_values(problem, nodes_at(problem, counts, node))
-    return xr.Dataset(
-        {"q": ("node", q, {**_ONE, "long_name": "ln(C_layer/C_reduced) at the node"}),
-         "layer_bound": ("node", b, {**_ONE, "long_name": "layer model's bound 2 est + 1e-4 at the node"}),
-         "seconds": ((), time.perf_counter() - t0, {"units": "s", "long_name": "wall time of the slice"})},
-        coords={"node": ("node", node, {**_ONE, "long_name": "flat node index (C order)"})},
-        attrs={"title": f"A seeded slice of the layer table nodes of the {problem} problem", "problem": problem,
-               "counts": [int(n) for n in counts], "seed": int(seed), "n_nodes": int(n_nodes)})
+    return _node_dataset(problem, counts, slice_nodes(counts, n_nodes, seed),
+                         f"A seeded slice of the layer table nodes of the {problem} problem",
+                         seed=int(seed), n_nodes=int(n_nodes))
 
 
 def _law(problem: str, h0, nu2, ratio, d, nu1):
